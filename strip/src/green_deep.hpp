@@ -1,0 +1,54 @@
+// Influence coefficients of the deep-water pulsating-source Green function over straight
+// segments (THEORY-strip 1.2-1.4), for the symmetric (s = +1) and antisymmetric (s = -1)
+// problems with mirror images. Internal to strip/.
+//
+// G = ln|Z - zeta| - ln|Z - conj zeta| - 2 Re P(u) + 2 pi i Re e^u,   u = -i nu (Z - conj zeta).
+// The real part splits into a frequency-independent Rankine part (cached per geometry) and the
+// wave (PV) part. The imaginary part 2 pi e^{nu(z + s)} cos nu(y - eta) is separable, so for each
+// parity it is a rank-one matrix p q^T: the solver factors a real matrix and adds the rank-one
+// term by the Sherman-Morrison formula. A finite-depth Green function would provide the same
+// three pieces (Rankine, real wave part, separable or low-rank imaginary part).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "seakeep/strip/section_mesh.hpp"
+
+namespace seakeep::strip::detail {
+
+// Sources: hull segments, then (optionally) interior-waterline lid segments. Field points: hull
+// midpoints with their normals, then lid midpoints with the normal +z (interior vertical velocity).
+struct SourceLayout {
+  const SectionMesh* hull = nullptr;
+  const SectionMesh* lid = nullptr;  // may be null
+
+  int hull_count() const { return hull->size(); }
+  int lid_count() const { return lid ? lid->size() : 0; }
+  int size() const { return hull_count() + lid_count(); }
+};
+
+// The frequency-independent Rankine part ln r1 - ln r2 (lid sources contribute nothing since a
+// source on z = 0 coincides with its image).
+struct RankineInfluence {
+  Eigen::MatrixXd normal[2];     // [parity], rows: all field points, cols: all sources
+  Eigen::MatrixXd potential[2];  // [parity], rows: hull midpoints, cols: all sources
+};
+RankineInfluence rankine_influence(const SourceLayout& layout);
+
+// The complete influence at wave number nu for one parity: real matrices plus rank-one parts.
+struct WaveInfluence {
+  Eigen::MatrixXd normal;     // real part of dI/dn, rows all field points
+  Eigen::MatrixXd potential;  // real part of I, rows hull midpoints
+  Eigen::VectorXd p_normal;   // Im dI/dn = p_normal q^T
+  Eigen::VectorXd p_potential;
+  Eigen::VectorXd q;          // q_j = int e^{nu s} cos(nu eta) ds (s = +1) or sin (s = -1)
+};
+// Both parities at once (they share every exponential-integral evaluation):
+// out[0] is s = +1, out[1] is s = -1.
+void wave_influence(const SourceLayout& layout, const RankineInfluence& rankine, double nu, WaveInfluence out[2]);
+
+// phi1(c) = (e^c - 1) / c and phi2(c) = int_0^1 t e^{c t} dt, accurate for small |c|.
+std::complex<double> phi1(std::complex<double> c);
+std::complex<double> phi2(std::complex<double> c);
+
+}  // namespace seakeep::strip::detail
