@@ -1,0 +1,39 @@
+// Whole-run benchmark of the RAO job (issue "Strip theory and RAOs"): the Wigley hull, 41
+// stations x 32 segments per half section, 60 wave frequencies x 7 headings x 3 speeds, all modes,
+// cold start included (hull, hydrostatics, sectional database, strip theory, motions, tables).
+// Counters split the time between the sectional database and strip theory + motions.
+#include <benchmark/benchmark.h>
+
+#include "rao_job.hpp"
+
+namespace {
+
+seakeep::cli::CaseFile wigley_case() {
+  seakeep::cli::CaseFile c;
+  c.generator = "wigley";
+  c.stations = 41;
+  c.draft = 0.1875;
+  c.kg = 0.10;
+  c.kxx = 0.12;
+  c.kyy = c.kzz = 0.75;
+  c.rho = 1000.0;
+  c.g = 9.81;
+  c.speeds = {0.0, 1.085, 1.627};
+  for (int h = 0; h < 7; ++h) c.headings.push_back(3.141592653589793 * h / 6.0);
+  for (int i = 0; i < 60; ++i) c.omegas.push_back(2.0 + 0.15 * i);
+  return c;
+}
+
+void BM_RaoWigley(benchmark::State& state) {
+  const auto c = wigley_case();
+  for (auto _ : state) {
+    const auto out = seakeep::cli::run_rao_case(c, static_cast<int>(state.range(0)));
+    state.counters["database_s"] = out.seconds_database;
+    state.counters["solve_s"] = out.seconds_solve;
+    benchmark::DoNotOptimize(out.files.size());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_RaoWigley)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();

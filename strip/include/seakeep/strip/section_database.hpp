@@ -1,0 +1,55 @@
+// The sectional coefficient database of strip theory: every station's Frank solution on one grid
+// of encounter frequencies, computed once (in parallel over stations, bitwise reproducible for any
+// thread count) and shared by all speeds and headings. Values between grid frequencies come from
+// four-point Lagrange (cubic) interpolation; outside the grid the end value is used (clipped).
+#pragma once
+
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "seakeep/strip/frank.hpp"
+
+namespace seakeep::strip {
+
+struct StripStation {
+  double x = 0.0;             // [m], ship axes (forward of the origin O)
+  std::vector<Point> offsets; // port half in section axes, keel to waterline; empty when dry
+};
+
+struct DatabaseOptions {
+  FrankOptions frank;                    // roll axis: keep 0 (roll about O in the waterline)
+  std::vector<double> omega_grid;        // increasing encounter frequencies [rad/s], >= 4 values
+  int threads = 0;                       // 0: hardware concurrency
+};
+
+// Sectional quantities at one station and frequency (section axes, per unit length).
+struct SectionTerms {
+  std::complex<double> c22, c33, c44, c24, c42;  // complex added mass a - i b / omega
+  std::array<std::complex<double>, 3> incident;  // I_j (sway, heave, roll), SectionSolution
+  std::array<std::complex<double>, 3> froude_krylov;  // f_j / E_x per unit wave amplitude
+};
+
+class SectionDatabase {
+ public:
+  SectionDatabase(std::vector<StripStation> stations, DatabaseOptions options);
+  ~SectionDatabase();
+  SectionDatabase(SectionDatabase&&) noexcept;
+
+  int size() const { return static_cast<int>(stations_.size()); }
+  double x(int i) const { return stations_[i].x; }
+  bool wet(int i) const;
+  const std::vector<double>& omega_grid() const { return options_.omega_grid; }
+  // Interpolated terms at encounter frequency omega > 0 for the incident wave (k, sin mu).
+  SectionTerms terms(int i, double omega, double k, double sin_mu) const;
+  // Coefficients at a grid frequency (for output and tests).
+  const SectionCoefficients& grid_coefficients(int i, int frequency) const;
+
+ private:
+  struct Station;
+  std::vector<StripStation> stations_;
+  DatabaseOptions options_;
+  std::vector<Station> data_;
+};
+
+}  // namespace seakeep::strip

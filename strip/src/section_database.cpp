@@ -1,0 +1,111 @@
+#include "seakeep/strip/section_database.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "seakeep/core/error.hpp"
+#include "seakeep/strip/section_offsets.hpp"
+
+namespace seakeep::strip {
+
+using cd = std::complex<double>;
+
+struct SectionDatabase::Station {
+  std::unique_ptr<FrankSolver> solver;     // null when dry
+  std::vector<SectionSolution> solutions;  // one per grid frequency
+};
+
+SectionDatabase::SectionDatabase(std::vector<StripStation> stations, DatabaseOptions options)
+    : stations_(std::move(stations)), options_(std::move(options)) {
+  const auto& grid = options_.omega_grid;
+  if (grid.size() < 4) throw core::InputError("", "omega_grid", "the section database needs at least 4 frequencies");
+  for (std::size_t i = 1; i < grid.size(); ++i)
+    if (!(grid[i] > grid[i - 1]) || !(grid[0] > 0.0))
+      throw core::InputError("", "omega_grid", "frequencies must be positive and increasing");
+  data_.resize(stations_.size());
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    const auto& off = stations_[i].offsets;
+    if (off.empty()) continue;
+    check_section_offsets(off, "station x = " + std::to_string(stations_[i].x));
+    data_[i].solver = std::make_unique<FrankSolver>(polyline_section(off, "station"), options_.frank);
+  }
+  // Parallel over stations: a solver's caches are filled by one thread only; every result has its
+  // own slot, so the outcome does not depend on the thread count.
+  const unsigned threads = options_.threads > 0 ? static_cast<unsigned>(options_.threads)
+                                                : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(threads);
+  auto work = [&](unsigned id) {
+    try {
+      for (std::size_t i; (i = next.fetch_add(1)) < data_.size();) {
+        if (!data_[i].solver) continue;
+        data_[i].solutions.reserve(grid.size());
+        for (double w : grid) data_[i].solutions.push_back(data_[i].solver->solve_with_potentials(w));
+      }
+    } catch (...) {
+      errors[id] = std::current_exception();
+      next = data_.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+SectionDatabase::~SectionDatabase() = default;
+SectionDatabase::SectionDatabase(SectionDatabase&&) noexcept = default;
+
+bool SectionDatabase::wet(int i) const { return static_cast<bool>(data_[i].solver); }
+
+const SectionCoefficients& SectionDatabase::grid_coefficients(int i, int frequency) const {
+  return data_[i].solutions.at(frequency).coefficients();
+}
+
+SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu) const {
+  SectionTerms t{};
+  const Station& s = data_[i];
+  if (!s.solver) return t;
+  const auto& grid = options_.omega_grid;
+  const double w = std::clamp(omega, grid.front(), grid.back());
+  // Four grid points around w (Lagrange cubic).
+  auto upper = std::upper_bound(grid.begin(), grid.end(), w);
+  long j0 = static_cast<long>(upper - grid.begin()) - 2;
+  j0 = std::clamp(j0, 0L, static_cast<long>(grid.size()) - 4);
+  double weight[4];
+  for (int a = 0; a < 4; ++a) {
+    weight[a] = 1.0;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) weight[a] *= (w - grid[j0 + b]) / (grid[j0 + a] - grid[j0 + b]);
+  }
+  const IncidentWeights weights = s.solver->incident_weights(k, sin_mu);
+  // Added mass and damping are interpolated separately (smooth in omega), then c = a - i b / w.
+  double a[5] = {0, 0, 0, 0, 0}, b[5] = {0, 0, 0, 0, 0};
+  for (int p = 0; p < 4; ++p) {
+    const SectionSolution& sol = s.solutions[j0 + p];
+    const SectionCoefficients& c = sol.coefficients();
+    const double am[5] = {c.a22, c.a33, c.a44, c.a24, c.a42}, bm[5] = {c.b22, c.b33, c.b44, c.b24, c.b42};
+    for (int m = 0; m < 5; ++m) {
+      a[m] += weight[p] * am[m];
+      b[m] += weight[p] * bm[m];
+    }
+    const auto inc = sol.incident_integrals(weights);
+    for (int m = 0; m < 3; ++m) t.incident[m] += weight[p] * inc[m];
+  }
+  t.c22 = cd(a[0], -b[0] / w);
+  t.c33 = cd(a[1], -b[1] / w);
+  t.c44 = cd(a[2], -b[2] / w);
+  // c24 = c42 by Green's theorem; the two computed values differ by discretisation error only, so
+  // their mean is used for both (keeps the zero-speed matrices exactly symmetric).
+  t.c24 = t.c42 = cd(0.5 * (a[3] + a[4]), -0.5 * (b[3] + b[4]) / w);
+  t.froude_krylov = s.solver->froude_krylov(k, sin_mu);
+  return t;
+}
+
+}  // namespace seakeep::strip

@@ -1,0 +1,118 @@
+#include "seakeep/strip/strip_theory.hpp"
+
+#include <cmath>
+
+#include "seakeep/core/quadrature.hpp"
+
+namespace seakeep::strip {
+
+using cd = std::complex<double>;
+using Matrix36cd = Eigen::Matrix<cd, 3, 6>;
+using Matrix3cd = Eigen::Matrix<cd, 3, 3>;
+using Matrix6cd = Eigen::Matrix<cd, 6, 6>;
+
+namespace {
+
+// Kinematic map of the sectional motions (sway v, heave w, roll) from the six ship motions.
+Matrix36cd kinematic_map(double x) {
+  Matrix36cd t = Matrix36cd::Zero();
+  t(0, 1) = 1.0;  // v = eta2 + x eta6
+  t(0, 5) = x;
+  t(1, 2) = 1.0;  // w = eta3 - x eta5
+  t(1, 4) = -x;
+  t(2, 3) = 1.0;  // roll
+  return t;
+}
+
+Matrix36cd kinematic_map_derivative() {
+  Matrix36cd t = Matrix36cd::Zero();
+  t(0, 5) = 1.0;
+  t(1, 4) = -1.0;
+  return t;
+}
+
+}  // namespace
+
+StripForces strip_forces(const SectionDatabase& db, double omega, double speed, double heading,
+                         const StripOptions& o) {
+  StripForces out;
+  out.omega = omega;
+  const double k = omega * omega / o.g;  // deep water
+  out.wavenumber = k;
+  out.omega_e = omega - k * speed * std::cos(heading);
+  const double u = o.speed_terms ? speed : 0.0;
+  // Negative encounter frequency (overtaking following seas, THEORY-strip 3.5): solve at |omega_e|
+  // with the incident wave conjugated, i.e. sin mu -> -sin mu, E_x -> conj(E_x), H sign flipped.
+  const bool conjugate = out.omega_e < 0.0;
+  const double we_raw = std::abs(out.omega_e);
+  const auto& grid = db.omega_grid();
+  out.clipped = we_raw < grid.front() || we_raw > grid.back();
+  const double we = std::clamp(we_raw, grid.front(), grid.back());
+  const double sin_mu = conjugate ? -std::sin(heading) : std::sin(heading);
+  const double cos_mu = std::cos(heading);
+  const cd iw(0.0, we);
+  const Matrix36cd tp = kinematic_map_derivative();
+
+  const int n = db.size();
+  std::vector<double> xs(n);
+  std::vector<Matrix6cd> k_integrand(n);
+  std::vector<Vector6cd> fk_integrand(n), h_integrand(n);
+  Matrix6cd transom_k = Matrix6cd::Zero();
+  Vector6cd transom_f = Vector6cd::Zero();
+  int aft = -1;
+  for (int i = 0; i < n; ++i) {
+    xs[i] = db.x(i);
+    k_integrand[i].setZero();
+    fk_integrand[i].setZero();
+    h_integrand[i].setZero();
+    if (!db.wet(i)) continue;
+    if (aft < 0) aft = i;
+    const SectionTerms t = db.terms(i, we, k, sin_mu);
+    Matrix3cd c = Matrix3cd::Zero();
+    c(0, 0) = t.c22;
+    c(0, 2) = t.c24;
+    c(2, 0) = t.c42;
+    c(2, 2) = t.c44;
+    c(1, 1) = t.c33;
+    const Matrix36cd tm = kinematic_map(xs[i]);
+    k_integrand[i] = (iw * tm + u * tp).transpose() * c * (iw * tm - u * tp);
+    cd ex = std::exp(cd(0.0, -k * xs[i] * cos_mu));
+    if (conjugate) ex = std::conj(ex);
+    const double h_sign = conjugate ? -1.0 : 1.0;
+    Eigen::Matrix<cd, 3, 1> fk, h;
+    for (int m = 0; m < 3; ++m) {
+      fk(m) = t.froude_krylov[m] * ex;  // conjugated wave: conj(F(sin mu)) = F(-sin mu) (F3 real, F2, F4 imaginary)
+      h(m) = iw * (h_sign * cd(0.0, -o.rho * omega) * ex * t.incident[m]);
+    }
+    fk_integrand[i] = tm.transpose() * fk;
+    h_integrand[i] = (tm + (u / iw) * tp).transpose() * h;
+    if (i == aft && o.transom_terms) {
+      transom_k = u * tm.transpose() * c * (iw * tm - u * tp);
+      transom_f = (u / iw) * tm.transpose() * h;
+    }
+  }
+  Matrix6cd kmat = transom_k;
+  Vector6cd fk_total = Vector6cd::Zero(), h_total = transom_f;
+  std::vector<double> f(n);
+  for (int r = 0; r < 6; ++r) {
+    for (int cidx = 0; cidx < 6; ++cidx)
+      for (int part = 0; part < 2; ++part) {
+        for (int i = 0; i < n; ++i) f[i] = part ? k_integrand[i](r, cidx).imag() : k_integrand[i](r, cidx).real();
+        kmat(r, cidx) += (part ? cd(0.0, 1.0) : cd(1.0, 0.0)) * core::integrate_samples(xs, f);
+      }
+    for (int part = 0; part < 2; ++part) {
+      for (int i = 0; i < n; ++i) f[i] = part ? fk_integrand[i](r).imag() : fk_integrand[i](r).real();
+      fk_total(r) += (part ? cd(0.0, 1.0) : cd(1.0, 0.0)) * core::integrate_samples(xs, f);
+      for (int i = 0; i < n; ++i) f[i] = part ? h_integrand[i](r).imag() : h_integrand[i](r).real();
+      h_total(r) += (part ? cd(0.0, 1.0) : cd(1.0, 0.0)) * core::integrate_samples(xs, f);
+    }
+  }
+  const Matrix6cd c6 = -kmat / (we * we);
+  out.added_mass = c6.real();
+  out.damping = -we * c6.imag();
+  out.froude_krylov = fk_total;
+  out.excitation = fk_total + h_total;
+  return out;
+}
+
+}  // namespace seakeep::strip
