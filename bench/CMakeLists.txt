@@ -1,0 +1,19 @@
+# Google Benchmark programs. Run in Release: ./build/bench/<name> --benchmark_repetitions=10
+# --benchmark_report_aggregates_only=true (medians are what the closing notes quote).
+function(seakeep_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE seakeep::strip seakeep::core benchmark::benchmark benchmark::benchmark_main)
+  seakeep_target_options(${name})
+endfunction()
+
+seakeep_bench(expint_bench expint_bench.cpp)
+seakeep_bench(frank_bench frank_bench.cpp)
+
+# Whole-run programs (plain executables, not Google Benchmark).
+add_executable(frank_convergence frank_convergence.cpp)
+target_link_libraries(frank_convergence PRIVATE seakeep::strip)
+seakeep_target_options(frank_convergence)
+
+add_executable(rao_bench rao_bench.cpp)
+target_link_libraries(rao_bench PRIVATE seakeep::cli_lib benchmark::benchmark benchmark::benchmark_main)
+seakeep_target_options(rao_bench)

@@ -1,0 +1,20 @@
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+# The CLI's own logic (case files, wiring of the parts) as a library, so tests can reach it.
+add_library(seakeep_cli_lib STATIC
+  src/args.cpp
+  src/case_file.cpp
+  src/rao_job.cpp
+  src/hull_to_strip.cpp
+  src/output.cpp)
+add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
+target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seakeep_cli_lib PUBLIC seakeep::strip seakeep::hullgen seakeep::core PRIVATE tomlplusplus::tomlplusplus)
+seakeep_target_options(seakeep_cli_lib)
+
+add_executable(seakeep
+  src/main.cpp
+  src/cmd_rao.cpp
+  src/cmd_section2d.cpp)
+target_link_libraries(seakeep PRIVATE seakeep::cli_lib CLI11::CLI11)
+seakeep_target_options(seakeep)

@@ -1,0 +1,61 @@
+// The RAO case file (TOML; every key, unit and default in docs/case_file.md). Parsed, validated and
+// converted to SI here, at the boundary: the rest of the program sees metres, radians, kg, m/s.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seakeep/hullgen/parametric.hpp"
+
+namespace seakeep::cli {
+
+struct CaseFile {
+  std::string path;  // the case file itself; relative paths inside it are relative to its folder
+
+  // [hull]
+  std::string offsets;      // long CSV x,z,y (resolved path), or empty
+  std::string generator;    // "wigley" | "barge" | empty
+  hullgen::WigleyParameters wigley;
+  hullgen::BargeParameters barge;
+  double unit_scale = 1.0;  // metres per offsets-file unit
+  int stations = 0;         // 0: the hull's own stations
+
+  // [loading]
+  std::optional<double> draft;         // m above the baseline at x_ref
+  std::optional<double> displacement;  // kg (then the floating position is solved)
+  std::optional<double> lcg;           // m, x of G (default: LCB at the given draft)
+  double trim = 0.0;                   // rad, positive bow down (with draft)
+  double kg = 0.0;                     // m above the baseline
+  double kxx = 0.0, kyy = 0.0, kzz = 0.0;
+
+  // [conditions]
+  std::vector<double> speeds;    // m/s
+  std::vector<double> headings;  // rad
+  std::vector<double> omegas;    // wave frequencies, rad/s, increasing
+  double wave_amplitude = 1.0;   // m, for amplitude-dependent terms
+
+  // [fluid]
+  double rho = 1025.0;
+  double g = 9.80665;
+
+  // [sections] / [strip] / [damping]
+  int segments = 32;
+  bool plain_scheme = false;
+  int frequencies = 64;          // size of the sectional database's encounter-frequency grid
+  bool transom_terms = true;
+  bool speed_terms = true;
+  double roll_damping_fraction = 0.0;  // fraction of critical roll damping added
+
+  // [output]
+  std::vector<std::string> formats{"csv", "json"};
+
+  std::vector<std::string> warnings;  // e.g. negative GM
+};
+
+// Throws core::InputError naming the file, line and key.
+CaseFile read_case_file(const std::string& path);
+// The same from text; `path` names the source in messages and anchors relative paths.
+CaseFile parse_case_text(const std::string& text, const std::string& path);
+
+}  // namespace seakeep::cli

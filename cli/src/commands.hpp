@@ -1,0 +1,19 @@
+// Subcommand registration: each cmd_*.cpp adds its options to the app and sets the action that
+// main() runs after parsing. Actions throw core::InputError / NumericalError; main maps them to
+// exit codes.
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace seakeep::cli {
+
+using Action = std::function<void()>;
+
+void register_section2d(CLI::App& app, Action& action);
+void register_rao(CLI::App& app, Action& action);
+
+}  // namespace seakeep::cli

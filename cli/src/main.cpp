@@ -1,0 +1,38 @@
+// seakeep: one command, one subcommand per job. This is the only place that catches errors and
+// maps them to exit codes: 0 success, 2 bad input (options, files, values), 3 numerical failure,
+// 1 anything else.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "seakeep/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"seakeep: frequency-domain seakeeping of ships, hydrofoil craft and air-cushion vehicles"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "seakeep 0.1.0");
+  seakeep::cli::Action action;
+  seakeep::cli::register_section2d(app, action);
+  seakeep::cli::register_rao(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    action();
+  } catch (const seakeep::core::InputError& e) {
+    std::cerr << "seakeep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const seakeep::core::NumericalError& e) {
+    std::cerr << "seakeep: numerical error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "seakeep: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

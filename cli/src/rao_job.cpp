@@ -1,0 +1,209 @@
+#include "rao_job.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "hull_to_strip.hpp"
+#include "output.hpp"
+#include "seakeep/core/atomic_file.hpp"
+#include "seakeep/core/constants.hpp"
+#include "seakeep/core/error.hpp"
+#include "seakeep/hullgen/hydrostatics.hpp"
+#include "seakeep/hullgen/offsets_io.hpp"
+#include "seakeep/hullgen/sections.hpp"
+#include "seakeep/strip/motions.hpp"
+
+namespace seakeep::cli {
+
+namespace {
+
+const char* kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+hullgen::Hull load_hull(const CaseFile& c) {
+  if (!c.offsets.empty()) {
+    hullgen::Hull hull = hullgen::read_long_csv(c.offsets, c.unit_scale);
+    return c.stations > 0 ? hullgen::resample_stations(hull, c.stations) : hull;
+  }
+  if (c.generator == "wigley") {
+    hullgen::WigleyParameters p = c.wigley;
+    if (c.stations > 0) p.stations = c.stations;
+    return hullgen::wigley_hull(p);
+  }
+  hullgen::BargeParameters p = c.barge;
+  p.stations = c.stations > 0 ? c.stations : 21;
+  return hullgen::barge_hull(p);
+}
+
+double degrees(double rad) { return rad * 180.0 / core::kPi; }
+double phase_deg(std::complex<double> v) { return std::abs(v) > 0.0 ? degrees(std::arg(v)) : 0.0; }
+
+std::string json_number(double v) { return std::isfinite(v) ? csv_number(v) : "null"; }
+
+}  // namespace
+
+RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void(int, int)>& progress) {
+  using clock = std::chrono::steady_clock;
+  RaoOutputs out;
+  const hullgen::Hull hull = load_hull(c);
+  const double x_ref = 0.5 * (hull.x_aft() + hull.x_fore());
+  hullgen::FloatingPosition position{c.draft.value_or(0.0), c.trim, x_ref};
+  if (c.displacement) position = hullgen::solve_equilibrium(hull, *c.displacement, *c.lcg, c.rho, x_ref);
+  const hullgen::Hydrostatics hydro = hullgen::compute_hydrostatics(hull, position, c.rho, c.kg);
+  const double x_g = c.lcg.value_or(hydro.lcb);
+  if (hydro.gmt < 0.0)
+    out.warnings.push_back("negative GMt = " + csv_number(hydro.gmt) +
+                           " m: roll is unstable and lateral results are not meaningful; vertical-plane results stay valid");
+
+  // Encounter frequencies of the case, and the database grid that covers them.
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (double u : c.speeds)
+    for (double mu : c.headings)
+      for (double w : c.omegas) {
+        const double we = std::abs(w - w * w / c.g * u * std::cos(mu));
+        lo = std::min(lo, we);
+        hi = std::max(hi, we);
+      }
+  const double floor = 0.2 * std::sqrt(c.g / hydro.length_waterline);
+  lo = std::max(lo, floor);
+  hi = std::max(hi, 1.5 * lo);
+  strip::DatabaseOptions dbo;
+  dbo.frank.segments = c.segments;
+  dbo.frank.scheme = c.plain_scheme ? strip::FrankScheme::Plain : strip::FrankScheme::Default;
+  dbo.frank.rho = c.rho;
+  dbo.frank.g = c.g;
+  dbo.threads = threads;
+  for (int i = 0; i < c.frequencies; ++i) dbo.omega_grid.push_back(lo + (hi - lo) * i / (c.frequencies - 1));
+  const auto t0 = clock::now();
+  const strip::SectionDatabase db(strip_stations(hull, position, x_g), dbo);
+  const auto t1 = clock::now();
+
+  strip::MotionSystem system;
+  const double zg = c.kg - position.waterline_z(x_g);
+  system.mass = strip::mass_matrix({hydro.displacement, zg, c.kxx, c.kyy, c.kzz, 0.0});
+  system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
+  system.roll_damping_fraction = c.roll_damping_fraction;
+  strip::StripOptions so;
+  so.rho = c.rho;
+  so.g = c.g;
+  so.transom_terms = c.transom_terms;
+  so.speed_terms = c.speed_terms;
+
+  std::ostringstream rao, coef, exc;
+  rao << "speed,heading,omega,omega_e,mode,amplitude,phase,amplitude_nd,amplitude_nd_name,clipped\n";
+  coef << "speed,heading,omega,omega_e,i,j,added_mass,damping\n";
+  exc << "speed,heading,omega,omega_e,mode,re,im,amplitude,phase\n";
+  // Every (speed, heading, frequency) is independent: solved in parallel into its own slot, then
+  // formatted in order, so the tables do not depend on the thread count.
+  struct Condition {
+    double speed, heading, omega;
+    strip::StripForces forces;
+    strip::MotionResponse motion;
+  };
+  std::vector<Condition> conditions;
+  for (double u : c.speeds)
+    for (double mu : c.headings)
+      for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}});
+  const int total = static_cast<int>(conditions.size());
+  const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<int> next{0}, done{0};
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](unsigned id) {
+    try {
+      for (int i; (i = next.fetch_add(1)) < total;) {
+        Condition& k = conditions[i];
+        k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so);
+        k.motion = strip::solve_motions(k.forces, system);
+        ++done;
+      }
+    } catch (...) {
+      errors[id] = std::current_exception();
+      next = total;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (progress) progress(done.load(), total);
+  for (const Condition& k : conditions) {
+    const strip::StripForces& f = k.forces;
+    const strip::MotionResponse& m = k.motion;
+    const std::string head = csv_number(k.speed) + "," + csv_number(degrees(k.heading)) + "," + csv_number(k.omega) + "," +
+                             csv_number(f.omega_e) + ",";
+    for (int j = 1; j < 6; ++j) {
+      const std::complex<double> v = m.motion(j);
+      const bool rotation = j >= 3;
+      rao << head << kModes[j] << ',' << csv_number(std::abs(v)) << ',' << csv_number(phase_deg(v)) << ','
+          << csv_number(rotation ? std::abs(v) / f.wavenumber : std::abs(v)) << ','
+          << (rotation ? "per_wave_slope" : "per_wave_amplitude") << ',' << (f.clipped ? 1 : 0) << '\n';
+      exc << head << kModes[j] << ',' << csv_number(f.excitation(j).real()) << ',' << csv_number(f.excitation(j).imag())
+          << ',' << csv_number(std::abs(f.excitation(j))) << ',' << csv_number(phase_deg(f.excitation(j))) << '\n';
+      for (int kk = 1; kk < 6; ++kk)
+        if (f.added_mass(j, kk) != 0.0 || f.damping(j, kk) != 0.0)
+          coef << head << j + 1 << ',' << kk + 1 << ',' << csv_number(f.added_mass(j, kk)) << ','
+               << csv_number(f.damping(j, kk)) << '\n';
+    }
+  }
+  const auto t2 = clock::now();
+  out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
+  out.seconds_solve = std::chrono::duration<double>(t2 - t1).count();
+
+  std::ostringstream js;
+  js << "{\n  \"conventions\": \"SI; ship axes x forward, y port, z up; origin O in the waterplane above G; "
+        "time factor exp(+i omega t); phases in degrees, leads relative to the wave crest at O; surge not computed "
+        "(strip theory)\",\n";
+  js << "  \"draft\": " << json_number(position.draft) << ",\n  \"trim_deg\": " << json_number(degrees(position.trim))
+     << ",\n  \"x_ref\": " << json_number(x_ref) << ",\n  \"x_g\": " << json_number(x_g) << ",\n  \"kg\": "
+     << json_number(c.kg) << ",\n";
+  const std::pair<const char*, double> fields[] = {
+      {"volume", hydro.volume}, {"displacement", hydro.displacement}, {"lcb", hydro.lcb}, {"kb", hydro.kb},
+      {"vcb", hydro.vcb}, {"waterplane_area", hydro.waterplane_area}, {"lcf", hydro.lcf}, {"bmt", hydro.bmt},
+      {"bml", hydro.bml}, {"gmt", hydro.gmt}, {"gml", hydro.gml}, {"length_waterline", hydro.length_waterline}};
+  for (const auto& [name, value] : fields) js << "  \"" << name << "\": " << json_number(value) << ",\n";
+  auto matrix = [&](const char* name, const strip::Matrix6d& m) {
+    js << "  \"" << name << "\": [";
+    for (int i = 0; i < 6; ++i) {
+      js << (i ? ", [" : "[");
+      for (int j = 0; j < 6; ++j) js << (j ? ", " : "") << json_number(m(i, j));
+      js << "]";
+    }
+    js << "]";
+  };
+  matrix("restoring", system.restoring);
+  js << ",\n";
+  matrix("mass", system.mass);
+  js << ",\n  \"warnings\": [";
+  for (std::size_t i = 0; i < out.warnings.size(); ++i) js << (i ? ", " : "") << '"' << out.warnings[i] << '"';
+  js << "]\n}\n";
+
+  for (const auto& f : c.formats) {
+    if (f == "csv") {
+      out.files["rao.csv"] = rao.str();
+      out.files["coefficients.csv"] = coef.str();
+      out.files["excitation.csv"] = exc.str();
+    } else if (f == "json") {
+      out.files["hydrostatics.json"] = js.str();
+    } else if (f == "wamit") {
+      out.warnings.push_back("output format 'wamit' is not implemented yet: skipped");
+    }
+  }
+  return out;
+}
+
+void write_outputs(const RaoOutputs& outputs, const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw core::InputError(directory, "", "cannot create output directory: " + ec.message());
+  for (const auto& [name, content] : outputs.files)
+    core::write_file_atomically((std::filesystem::path(directory) / name).string(), content);
+}
+
+}  // namespace seakeep::cli

@@ -1,0 +1,13 @@
+# libFuzzer targets, one per input parser. Configure with clang:
+#   CXX=clang++ cmake -S . -B build-fuzz -DSEAKEEP_FUZZ=ON -DSEAKEEP_BUILD_TESTS=OFF -DSEAKEEP_BUILD_BENCH=OFF
+#   cmake --build build-fuzz && ./build-fuzz/fuzz/fuzz_section_offsets fuzz/corpus/section_offsets
+function(seakeep_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  seakeep_target_options(${name})
+endfunction()
+
+seakeep_fuzzer(fuzz_section_offsets section_offsets_fuzz.cpp seakeep::strip)
+seakeep_fuzzer(fuzz_hull_offsets hull_offsets_fuzz.cpp seakeep::hullgen)
+seakeep_fuzzer(fuzz_case_file case_file_fuzz.cpp seakeep::cli_lib)

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# seakeep_test(<name> <sources...> LIBS <libs...>): one GoogleTest executable registered with CTest.
+function(seakeep_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SEAKEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/unit/core/data"
+    SEAKEEP_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data"
+    SEAKEEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    SEAKEEP_CLI_PATH="$<TARGET_FILE:seakeep>")
+  seakeep_target_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+seakeep_test(core_tests
+  SOURCES unit/core/expint_test.cpp unit/core/frequency_test.cpp unit/core/csv_test.cpp
+  LIBS seakeep::core)
+
+seakeep_test(strip_tests
+  SOURCES unit/strip/section_test.cpp unit/strip/frank_test.cpp
+          validation/frank_semicircle_test.cpp validation/frank_irregular_test.cpp
+  LIBS seakeep::strip)
+
+seakeep_test(cli_tests
+  SOURCES regression/section2d_cli_test.cpp regression/rao_cli_test.cpp
+  LIBS seakeep::core)
+add_dependencies(cli_tests seakeep)
+
+seakeep_test(hullgen_tests
+  SOURCES unit/hullgen/hydrostatics_test.cpp
+  LIBS seakeep::hullgen)
+
+seakeep_test(strip_theory_tests
+  SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp
+  LIBS seakeep::cli_lib)

@@ -1,0 +1,90 @@
+// The `seakeep section2d` command-line contract (foundation issue, section 5): header, columns,
+// units, exit status 2 with file/line/field on bad input, no output file left behind on error.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto err_file = dir / ("seakeep_cli_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
+  CliRun r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(Section2dCli, SemicircleTableHasTheContractColumns) {
+  const CliRun r = run("section2d --shape semicircle --radius 1 --omega 1.0,2.0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("omega,a22,b22,a33,b33,a44,b44,a24,b24,", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) ++rows;
+  EXPECT_EQ(rows, 2);
+}
+
+TEST(Section2dCli, OffsetsFileAndOutputFile) {
+  const auto offsets = write_temp("seakeep_box.csv", "# box B=2 T=1\ny,z\n0,-1\n1,-1\n1,0\n");
+  const auto out = std::filesystem::temp_directory_path() / "seakeep_box_out.csv";
+  std::filesystem::remove(out);
+  const CliRun r = run("section2d --offsets " + offsets.string() + " --omega-range 0.5:2:4 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  std::ifstream in(out);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 5);
+}
+
+TEST(Section2dCli, BadInputExitsWithStatusTwoAndNamesTheField) {
+  const auto bad = write_temp("seakeep_bad.csv", "y,z\n0,-1\n0.5,0.3\n1,0\n");
+  const auto out = std::filesystem::temp_directory_path() / "seakeep_bad_out.csv";
+  std::filesystem::remove(out);
+  CliRun r = run("section2d --offsets " + bad.string() + " --omega 1 -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("seakeep_bad.csv:3: field 'z'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  r = run("section2d --shape semicircle --radius 1 --omega -1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("omega"), std::string::npos) << r.err;
+  r = run("section2d --shape rectangle --beam 2 --draft 0 --omega 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("draft"), std::string::npos) << r.err;
+  r = run("section2d --shape semicircle --radius 1 --omega 1 --no-such-option");
+  EXPECT_EQ(r.status, 2);
+  r = run("section2d --shape semicircle --radius nan --omega 1");
+  EXPECT_EQ(r.status, 2);
+}

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package seakeep needs to build, test, benchmark and fuzz.
+# Run as root (or with sudo).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends \
+  g++ cmake ninja-build make \
+  libeigen3-dev libboost-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  clang libclang-rt-14-dev \
+  python3 python3-mpmath >/dev/null
