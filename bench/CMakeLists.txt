@@ -17,3 +17,8 @@ seakeep_target_options(frank_convergence)
 add_executable(rao_bench rao_bench.cpp)
 target_link_libraries(rao_bench PRIVATE seakeep::cli_lib benchmark::benchmark benchmark::benchmark_main)
 seakeep_target_options(rao_bench)
+
+# waves (issue 7): FFT vs direct-sum synthesis of a 3-hour record
+add_executable(waves_synthesis_bench waves_synthesis_bench.cpp)
+target_link_libraries(waves_synthesis_bench PRIVATE seakeep::waves benchmark::benchmark benchmark::benchmark_main)
+seakeep_target_options(waves_synthesis_bench)

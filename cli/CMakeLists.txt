@@ -15,6 +15,8 @@ seakeep_target_options(seakeep_cli_lib)
 add_executable(seakeep
   src/main.cpp
   src/cmd_rao.cpp
-  src/cmd_section2d.cpp)
-target_link_libraries(seakeep PRIVATE seakeep::cli_lib CLI11::CLI11)
+  src/cmd_section2d.cpp
+  src/cmd_waves.cpp)
+find_package(nlohmann_json 3.11 REQUIRED)
+target_link_libraries(seakeep PRIVATE seakeep::cli_lib CLI11::CLI11 seakeep::waves nlohmann_json::nlohmann_json)
 seakeep_target_options(seakeep)

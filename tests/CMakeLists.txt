@@ -35,3 +35,17 @@ seakeep_test(hullgen_tests
 seakeep_test(strip_theory_tests
   SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp
   LIBS seakeep::cli_lib)
+
+# waves (issue 7): unit, validation (seed 000 Tables 6-7, Cauchy-Poisson) and CLI contract tests
+seakeep_test(waves_tests
+  SOURCES unit/waves/spectrum_test.cpp unit/waves/response_spectrum_test.cpp unit/waves/synthesis_test.cpp
+          unit/waves/explosion_test.cpp
+  LIBS seakeep::waves)
+seakeep_test(waves_validation_tests
+  SOURCES validation/explosion_tables_test.cpp validation/cauchy_poisson_test.cpp
+  LIBS seakeep::waves)
+find_package(nlohmann_json 3.11 REQUIRED)
+seakeep_test(waves_cli_tests
+  SOURCES regression/waves_cli_test.cpp
+  LIBS seakeep::core nlohmann_json::nlohmann_json)
+add_dependencies(waves_cli_tests seakeep)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   seakeep::cli::Action action;
   seakeep::cli::register_section2d(app, action);
   seakeep::cli::register_rao(app, action);
+  seakeep::cli::register_waves(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

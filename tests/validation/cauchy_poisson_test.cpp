@@ -1,0 +1,82 @@
+// Exact linear Cauchy-Poisson field of the parabolic crater (seed 000 eq. 51; Kajiura 1963)
+// against (a) its own initial condition at t = 0 (the Hankel-transform identity), (b) the
+// stationary-phase far field (eq. 52 with the square root restored), (c) the deep-water limit of
+// the finite-depth code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seakeep/core/frequency.hpp"
+#include "seakeep/waves/explosion.hpp"
+
+namespace sw = seakeep::waves;
+constexpr double g = 9.80665;
+
+TEST(CauchyPoisson, ReproducesTheCraterAtTimeZero) {
+  const sw::Crater c{100.0, 5.0};
+  for (double q : {0.3, 0.5, 0.7}) EXPECT_NEAR(sw::exact_elevation(c, q * 100.0, 0.0), 5.0 * (2 * q * q - 1), 5.0 * 2e-4) << q;
+  for (double q : {1.5, 3.0, 10.0}) EXPECT_NEAR(sw::exact_elevation(c, q * 100.0, 0.0), 0.0, 5.0 * 2e-4) << q;
+}
+
+namespace {
+struct Comparison {
+  double peak_exact = 0, peak_far = 0, worst = 0, worst_second_order = 0;
+};
+// Around the arrival of the maximum wave (k R0 = 4.2, t = r / c_g) +- 2 periods.
+Comparison compare(const sw::Crater& c, double r, double depth = std::numeric_limits<double>::infinity()) {
+  const double k = sw::j3_first_maximum_argument() / c.radius;
+  const double t_peak = r / seakeep::core::group_velocity(k, depth);
+  const double period = 2 * M_PI / seakeep::core::omega_from_wavenumber(k, depth);
+  Comparison out;
+  for (double t = t_peak - 2 * period; t <= t_peak + 2 * period; t += period / 40) {
+    const double e = sw::exact_elevation(c, r, t, depth), f = sw::far_field_elevation(c, r, t, depth);
+    out.peak_exact = std::max(out.peak_exact, std::abs(e));
+    out.peak_far = std::max(out.peak_far, std::abs(f));
+    out.worst = std::max(out.worst, std::abs(e - f));
+    out.worst_second_order = std::max(out.worst_second_order, std::abs(e - sw::far_field_elevation_second_order(c, r, t, depth)));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(CauchyPoisson, StationaryPhasePacketPeakWithinTwoPercentBeyondTenRadii) {
+  const sw::Crater c{1.0, 1.0};
+  const auto a = compare(c, 10.0), b = compare(c, 20.0);
+  std::printf("r/R0 = 10: packet peak exact %.6f, stationary phase %.6f (%.3f %%); pointwise worst %.1f %% of peak\n",
+              a.peak_exact, a.peak_far, 100 * (a.peak_far / a.peak_exact - 1), 100 * a.worst / a.peak_exact);
+  std::printf("r/R0 = 20: packet peak exact %.6f, stationary phase %.6f (%.3f %%); pointwise worst %.1f %% of peak\n",
+              b.peak_exact, b.peak_far, 100 * (b.peak_far / b.peak_exact - 1), 100 * b.worst / b.peak_exact);
+  EXPECT_NEAR(a.peak_far / a.peak_exact, 1.0, 0.02);
+  EXPECT_NEAR(b.peak_far / b.peak_exact, 1.0, 0.02);
+  // eq. 52's leading-order phase error makes the pointwise difference decay like R0 / r:
+  // halving from r/R0 = 10 to 20 (measured 25 % and 13 % of the peak; 3 % at r/R0 = 80).
+  EXPECT_NEAR((a.worst / a.peak_exact) / (b.worst / b.peak_exact), 2.0, 0.3);
+  // second-order stationary phase: error O((R0/r)^2), within 2 % of the peak from r/R0 = 20
+  std::printf("second-order stationary phase, pointwise worst: r/R0 = 10: %.2f %%, r/R0 = 20: %.2f %% of peak\n",
+              100 * a.worst_second_order / a.peak_exact, 100 * b.worst_second_order / b.peak_exact);
+  EXPECT_LT(b.worst_second_order / b.peak_exact, 0.02);
+  EXPECT_LT(a.worst_second_order / a.peak_exact, 0.10);
+  // faster than the first order's R0/r (ratio 2): measured 5.6 here, 4.0 over the whole main lobe
+  EXPECT_GT((a.worst_second_order / a.peak_exact) / (b.worst_second_order / b.peak_exact), 3.0);
+  // the peak itself is eta0 R0 sqrt(2) J3max / r (eq. 54)
+  EXPECT_NEAR(a.peak_exact / (std::sqrt(2.0) * sw::j3_first_maximum_value() / 10.0), 1.0, 0.02);
+}
+
+TEST(CauchyPoisson, DeepWaterLimitOfTheFiniteDepthCode) {
+  const sw::Crater c{1.0, 1.0};
+  for (double t : {8.0, 12.0, 13.2, 16.0}) {
+    const double deep = sw::exact_elevation(c, 10.0, t), finite = sw::exact_elevation(c, 10.0, t, 1e4);
+    EXPECT_NEAR(finite, deep, 1e-9) << t;
+    EXPECT_NEAR(sw::far_field_elevation(c, 10.0, t, 1e4), sw::far_field_elevation(c, 10.0, t), 1e-10) << t;
+  }
+}
+
+TEST(CauchyPoisson, FiniteDepthFarFieldAgreesWithTheExactFieldAtIntermediateDepth) {
+  // d = 0.5 R0 (k_max d = 2.1: intermediate depth at the main packet)
+  const sw::Crater c{1.0, 1.0};
+  const auto a = compare(c, 20.0, 0.5);
+  std::printf("d = 0.5 R0, r/R0 = 20: packet peak exact %.6f, stationary phase %.6f\n", a.peak_exact, a.peak_far);
+  EXPECT_NEAR(a.peak_far / a.peak_exact, 1.0, 0.02);
+  // No waves ahead of the shallow-water speed sqrt(g d) in the far field.
+  EXPECT_EQ(sw::far_field_elevation(c, 20.0, 20.0 / std::sqrt(g * 0.5) * 0.99, 0.5), 0.0);
+}
