@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -124,7 +126,8 @@ TEST(Expint, BranchJumpIsTwoPiI) {
   }
 }
 
-// P(-x + i eps) and P(-x - i eps) agree: P is analytic across the negative real axis.
+// P(-x + i eps) and P(-x - i eps) agree: P is analytic across the negative real axis. They differ
+// only by the slope term 2 i eps P'(-x), which is below 1e-12 |P| for x >= 5 (near 0, P' ~ 1/x).
 TEST(Expint, WaveTermContinuousAcrossNegativeAxis) {
   const double eps = 1e-12;
   for (double x = 1e-4; x < 1e3; x *= 1.37) {
