@@ -1,8 +1,8 @@
-include(GoogleTest)
-
-# seakeep_test(<name> <sources...> LIBS <libs...>): one GoogleTest executable registered with CTest.
+# seakeep_test(<name> SOURCES ... LIBS ... [LABELS ...]): one GoogleTest executable, registered as
+# one CTest test so that expensive shared fixtures (a hull's sectional database) are built once
+# per binary. LABELS slow marks tests too heavy for the sanitizer pass of CI.
 function(seakeep_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -11,7 +11,10 @@ function(seakeep_test name)
     SEAKEEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
     SEAKEEP_CLI_PATH="$<TARGET_FILE:seakeep>")
   seakeep_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  add_test(NAME ${name} COMMAND ${name})
+  if(ARG_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
 endfunction()
 
 seakeep_test(core_tests
