@@ -41,6 +41,65 @@ hullgen::Hull load_hull(const CaseFile& c) {
 }
 
 double degrees(double rad) { return rad * 180.0 / core::kPi; }
+
+struct Condition {
+  double speed, heading, omega;
+  strip::StripForces forces;
+  strip::MotionResponse motion;
+};
+
+// WAMIT numeric files (FORMATS.md; WAMIT manual ch. 3) for zero speed, ULEN = 1 m, so the
+// nondimensional values are A / rho, B / (rho omega), X / (rho g), RAO per unit wave amplitude
+// and C / (rho g). Period PER = 2 pi / omega [s]; BETA in degrees; phases lead, crest at O,
+// e^{+i omega t}: WAMIT's own conventions, so no conversion. Surge (not computed) is omitted,
+// which WAMIT readers fill with zeros. WAMIT files carry no speed: other speeds are skipped.
+void write_wamit(const std::vector<Condition>& conditions, const strip::MotionSystem& system, const CaseFile& c,
+                 RaoOutputs& out) {
+  std::ostringstream one, three, four, hst;
+  char line[200];
+  std::vector<double> done_periods;
+  bool other_speeds = false;
+  for (const Condition& k : conditions) {
+    if (k.speed != 0.0) {
+      other_speeds = true;
+      continue;
+    }
+    const double per = 2.0 * core::kPi / k.omega;
+    if (std::find(done_periods.begin(), done_periods.end(), per) == done_periods.end()) {
+      done_periods.push_back(per);
+      for (int i = 1; i < 6; ++i)
+        for (int j = 1; j < 6; ++j) {
+          const double a = k.forces.added_mass(i, j) / c.rho, b = k.forces.damping(i, j) / (c.rho * k.omega);
+          if (a == 0.0 && b == 0.0) continue;
+          std::snprintf(line, sizeof line, "%14.6E %5d %5d %14.6E %14.6E\n", per, i + 1, j + 1, a, b);
+          one << line;
+        }
+    }
+    for (int i = 1; i < 6; ++i) {
+      const std::complex<double> x = k.forces.excitation(i) / (c.rho * c.g), r = k.motion.motion(i);
+      std::snprintf(line, sizeof line, "%14.6E %10.4f %5d %14.6E %10.4f %14.6E %14.6E\n", per, degrees(k.heading), i + 1,
+                    std::abs(x), degrees(std::arg(x)), x.real(), x.imag());
+      three << line;
+      std::snprintf(line, sizeof line, "%14.6E %10.4f %5d %14.6E %10.4f %14.6E %14.6E\n", per, degrees(k.heading), i + 1,
+                    std::abs(r), degrees(std::arg(r)), r.real(), r.imag());
+      four << line;
+    }
+  }
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      std::snprintf(line, sizeof line, "%5d %5d %14.6E\n", i + 1, j + 1, system.restoring(i, j) / (c.rho * c.g));
+      hst << line;
+    }
+  if (done_periods.empty()) {
+    out.warnings.push_back("output format 'wamit' needs speed 0 in conditions.speeds (WAMIT files carry no speed): skipped");
+    return;
+  }
+  if (other_speeds) out.warnings.push_back("WAMIT files written for speed 0 only (WAMIT files carry no speed)");
+  out.files["seakeep.1"] = one.str();
+  out.files["seakeep.3"] = three.str();
+  out.files["seakeep.4"] = four.str();
+  out.files["seakeep.hst"] = hst.str();
+}
 double phase_deg(std::complex<double> v) { return std::abs(v) > 0.0 ? degrees(std::arg(v)) : 0.0; }
 
 std::string json_number(double v) { return std::isfinite(v) ? csv_number(v) : "null"; }
@@ -100,11 +159,6 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   exc << "speed,heading,omega,omega_e,mode,re,im,amplitude,phase\n";
   // Every (speed, heading, frequency) is independent: solved in parallel into its own slot, then
   // formatted in order, so the tables do not depend on the thread count.
-  struct Condition {
-    double speed, heading, omega;
-    strip::StripForces forces;
-    strip::MotionResponse motion;
-  };
   std::vector<Condition> conditions;
   for (double u : c.speeds)
     for (double mu : c.headings)
@@ -192,7 +246,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
     } else if (f == "json") {
       out.files["hydrostatics.json"] = js.str();
     } else if (f == "wamit") {
-      out.warnings.push_back("output format 'wamit' is not implemented yet: skipped");
+      write_wamit(conditions, system, c, out);
     }
   }
   return out;

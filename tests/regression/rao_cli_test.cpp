@@ -89,3 +89,39 @@ TEST(RaoCli, BadCaseFilesAreRefusedWithTheKeyNamed) {
     EXPECT_FALSE(fs::exists(dir)) << b.expect;
   }
 }
+
+TEST(RaoCli, WamitFilesMatchTheCsvTablesAtZeroSpeed) {
+  // WAMIT .1 holds A / rho (ULEN = 1), .hst holds C / (rho g): check them against coefficients.csv
+  // and hydrostatics (C33 / (rho g) = waterplane area).
+  std::string text = kGoodCase;
+  text += "[output]\nformats = [\"csv\", \"json\", \"wamit\"]\n";
+  const fs::path dir = fs::temp_directory_path() / "seakeep_rao_wamit";
+  fs::remove_all(dir);
+  std::string err;
+  ASSERT_EQ(run("rao " + write_case("wamit.toml", text).string() + " -o " + dir.string(), err), 0) << err;
+  for (const char* f : {"seakeep.1", "seakeep.3", "seakeep.4", "seakeep.hst"}) ASSERT_TRUE(fs::exists(dir / f)) << f;
+  // First (3,3) row of .1 is at the longest period, i.e. omega = 3 rad/s at speed 0.
+  std::ifstream one(dir / "seakeep.1");
+  double per = 0, a = 0, b = 0;
+  int i = 0, j = 0;
+  while (one >> per >> i >> j >> a >> b)
+    if (i == 3 && j == 3) break;
+  EXPECT_NEAR(per, 2.0 * 3.141592653589793 / 3.0, 1e-5);
+  std::ifstream coef(dir / "coefficients.csv");
+  std::string line;
+  double a33 = 0.0;
+  while (std::getline(coef, line))
+    if (line.rfind("0,180,3,3,3,3,", 0) == 0) a33 = std::stod(line.substr(std::string("0,180,3,3,3,3,").size()));
+  ASSERT_GT(a33, 0.0);
+  EXPECT_NEAR(a * 1000.0, a33, 1e-5 * a33);
+  std::ifstream hst(dir / "seakeep.hst");
+  double c = 0.0;
+  while (hst >> i >> j >> c)
+    if (i == 3 && j == 3) break;
+  std::ifstream js(dir / "hydrostatics.json");
+  const std::string json((std::istreambuf_iterator<char>(js)), {});
+  const auto at = json.find("\"waterplane_area\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double awp = std::stod(json.substr(at + 19));
+  EXPECT_NEAR(c, awp, 1e-6 * awp);
+}
