@@ -274,7 +274,23 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
   core::check::in_range(c.roll_damping_fraction, 0.0, 1.0, "damping.roll_fraction_critical", r.where(damping ? r.node(damping, "roll_fraction_critical") : nullptr));
   const toml::table* output = r.table("output", false);
   if (output) {
-    r.only(*output, "output", {"formats"});
+    r.only(*output, "output", {"formats", "points"});
+    if (const toml::node* pts = output->get("points")) {
+      const toml::array* a = pts->as_array();
+      if (!a) throw InputError(r.where(pts), "output.points", "must be an array of [x, y, z] arrays (m)");
+      for (const auto& item : *a) {
+        const toml::array* p = item.as_array();
+        if (!p || p->size() != 3) throw InputError(r.where(&item), "output.points", "each point is [x, y, z] in m");
+        std::array<double, 3> xyz{};
+        for (std::size_t k = 0; k < 3; ++k) {
+          const auto v = (*p)[k].value<double>();
+          if (!v || (*p)[k].is_boolean()) throw InputError(r.where(&item), "output.points", "coordinates must be numbers");
+          core::check::finite(*v, "output.points", r.where(&item));
+          xyz[k] = *v;
+        }
+        c.points.push_back(xyz);
+      }
+    }
     if (const toml::node* f = output->get("formats")) {
       const toml::array* a = f->as_array();
       if (!a) throw InputError(r.where(f), "output.formats", "must be an array of strings");

@@ -2,6 +2,7 @@
 // converted to SI here, at the boundary: the rest of the program sees metres, radians, kg, m/s.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ struct CaseFile {
 
   // [output]
   std::vector<std::string> formats{"csv", "json"};
+  // Points for local motions, hull axes: x from the file's origin, y to port, z above baseline [m].
+  std::vector<std::array<double, 3>> points;
 
   std::vector<std::string> warnings;  // e.g. negative GM
 };

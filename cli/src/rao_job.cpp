@@ -206,6 +206,33 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
                << csv_number(f.damping(j, kk)) << '\n';
     }
   }
+  // Local motions at the case's points (THEORY-strip 0.2): displacement
+  // (eta1 + z eta5 - y eta6, eta2 - z eta4 + x eta6, eta3 + y eta4 - x eta5) in ship axes about O,
+  // the vertical motion relative to the local incident wave, and accelerations -omega_e^2 times.
+  std::ostringstream pts;
+  if (!c.points.empty()) {
+    pts << "speed,heading,omega,omega_e,point,x,y,z,quantity,amplitude,phase\n";
+    const double z_o = position.waterline_z(x_g);
+    for (const Condition& k : conditions) {
+      const auto& e = k.motion.motion;
+      const double we = std::abs(k.forces.omega_e), kw = k.forces.wavenumber;
+      for (std::size_t p = 0; p < c.points.size(); ++p) {
+        const double x = c.points[p][0] - x_g, y = c.points[p][1], z = c.points[p][2] - z_o;
+        const std::complex<double> d[3] = {e(0) + z * e(4) - y * e(5), e(1) - z * e(3) + x * e(5), e(2) + y * e(3) - x * e(4)};
+        std::complex<double> wave = std::exp(std::complex<double>(0.0, -kw * (x * std::cos(k.heading) + y * std::sin(k.heading))));
+        if (k.forces.omega_e < 0.0) wave = std::conj(wave);
+        const std::pair<const char*, std::complex<double>> rows[] = {
+            {"surge_motion", d[0]}, {"sway_motion", d[1]}, {"heave_motion", d[2]}, {"relative_vertical_motion", d[2] - wave},
+            {"surge_acceleration", -we * we * d[0]}, {"sway_acceleration", -we * we * d[1]},
+            {"vertical_acceleration", -we * we * d[2]}};
+        for (const auto& [name, v] : rows)
+          pts << csv_number(k.speed) << ',' << csv_number(degrees(k.heading)) << ',' << csv_number(k.omega) << ','
+              << csv_number(k.forces.omega_e) << ',' << p + 1 << ',' << csv_number(c.points[p][0]) << ','
+              << csv_number(c.points[p][1]) << ',' << csv_number(c.points[p][2]) << ',' << name << ','
+              << csv_number(std::abs(v)) << ',' << csv_number(phase_deg(v)) << '\n';
+      }
+    }
+  }
   const auto t2 = clock::now();
   out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_solve = std::chrono::duration<double>(t2 - t1).count();
@@ -243,6 +270,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       out.files["rao.csv"] = rao.str();
       out.files["coefficients.csv"] = coef.str();
       out.files["excitation.csv"] = exc.str();
+      if (!c.points.empty()) out.files["points.csv"] = pts.str();
     } else if (f == "json") {
       out.files["hydrostatics.json"] = js.str();
     } else if (f == "wamit") {

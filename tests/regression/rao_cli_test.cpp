@@ -6,15 +6,27 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
+
+// A scratch folder of this process, so that concurrent test runs never share files.
+std::filesystem::path scratch() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("seakeep_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
 
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string& err) {
-  const fs::path err_file = fs::temp_directory_path() / "seakeep_rao_err.txt";
+  const fs::path err_file = scratch() / "seakeep_rao_err.txt";
   const int status = std::system((std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string()).c_str());
   std::ifstream in(err_file);
   err.assign(std::istreambuf_iterator<char>(in), {});
@@ -22,7 +34,7 @@ int run(const std::string& args, std::string& err) {
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = scratch() / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -50,7 +62,7 @@ frequencies = 24
 }  // namespace
 
 TEST(RaoCli, WritesTheTablesWithTheContractColumns) {
-  const fs::path dir = fs::temp_directory_path() / "seakeep_rao_out";
+  const fs::path dir = scratch() / "seakeep_rao_out";
   fs::remove_all(dir);
   std::string err;
   ASSERT_EQ(run("rao " + write_case("good.toml", kGoodCase).string() + " -o " + dir.string(), err), 0) << err;
@@ -80,7 +92,7 @@ TEST(RaoCli, BadCaseFilesAreRefusedWithTheKeyNamed) {
   for (const Bad& b : cases) {
     std::string text = kGoodCase;
     text.replace(text.find(b.from), b.from.size(), b.to);
-    const fs::path dir = fs::temp_directory_path() / "seakeep_rao_bad";
+    const fs::path dir = scratch() / "seakeep_rao_bad";
     fs::remove_all(dir);
     std::string err;
     EXPECT_EQ(run("rao " + write_case("bad.toml", text).string() + " -o " + dir.string(), err), 2) << b.expect;
@@ -95,7 +107,7 @@ TEST(RaoCli, WamitFilesMatchTheCsvTablesAtZeroSpeed) {
   // and hydrostatics (C33 / (rho g) = waterplane area).
   std::string text = kGoodCase;
   text += "[output]\nformats = [\"csv\", \"json\", \"wamit\"]\n";
-  const fs::path dir = fs::temp_directory_path() / "seakeep_rao_wamit";
+  const fs::path dir = scratch() / "seakeep_rao_wamit";
   fs::remove_all(dir);
   std::string err;
   ASSERT_EQ(run("rao " + write_case("wamit.toml", text).string() + " -o " + dir.string(), err), 0) << err;
@@ -124,4 +136,39 @@ TEST(RaoCli, WamitFilesMatchTheCsvTablesAtZeroSpeed) {
   ASSERT_NE(at, std::string::npos);
   const double awp = std::stod(json.substr(at + 19));
   EXPECT_NEAR(c, awp, 1e-6 * awp);
+}
+
+TEST(RaoCli, PointMotionsFollowTheRigidBodyKinematics) {
+  // At O (x_G = 0 for the symmetric Wigley, z on the waterline) the vertical motion is heave;
+  // the vertical acceleration is omega_e^2 times it (THEORY-strip 0.2).
+  std::string text = kGoodCase;
+  text += "[output]\npoints = [[0.0, 0.0, 0.1875], [1.5, 0.1, 0.3]]\n";
+  const fs::path dir = scratch() / "seakeep_rao_points";
+  fs::remove_all(dir);
+  std::string err;
+  ASSERT_EQ(run("rao " + write_case("points.toml", text).string() + " -o " + dir.string(), err), 0) << err;
+  auto find_value = [](const fs::path& file, const std::string& prefix, int column) {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind(prefix, 0) == 0 && line.find(",heave,") != std::string::npos) {
+        std::stringstream cells(line);
+        std::string cell;
+        for (int i = 0; i <= column; ++i) std::getline(cells, cell, ',');
+        return std::stod(cell);
+      }
+    return -1.0;
+  };
+  const double heave = find_value(dir / "rao.csv", "1,180,5,", 5);  // speed 1, head seas, omega 5
+  const double omega_e = find_value(dir / "rao.csv", "1,180,5,", 3);
+  std::ifstream in(dir / "points.csv");
+  double vertical = -1.0, accel = -1.0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("1,180,5,", 0) != 0 || line.find(",1,0,0,0.1875,") == std::string::npos) continue;
+    const double amplitude = std::stod(line.substr(line.rfind(',', line.rfind(',') - 1) + 1));
+    if (line.find("heave_motion") != std::string::npos) vertical = amplitude;
+    if (line.find("vertical_acceleration") != std::string::npos) accel = amplitude;
+  }
+  ASSERT_GT(heave, 0.0);
+  EXPECT_NEAR(vertical, heave, 1e-8 * heave);
+  EXPECT_NEAR(accel, omega_e * omega_e * heave, 1e-6 * accel);
 }

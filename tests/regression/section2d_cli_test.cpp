@@ -13,13 +13,23 @@
 
 namespace {
 
+// A scratch folder of this process, so that concurrent test runs never share files.
+std::filesystem::path scratch() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("seakeep_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
 struct CliRun {
   int status = -1;
   std::string out, err;
 };
 
 CliRun run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path();
+  const auto dir = scratch();
   const auto err_file = dir / ("seakeep_cli_err_" + std::to_string(::getpid()));
   const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
   CliRun r;
@@ -36,7 +46,7 @@ CliRun run(const std::string& args) {
 }
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = scratch() / name;
   std::ofstream(path) << text;
   return path;
 }
@@ -57,7 +67,7 @@ TEST(Section2dCli, SemicircleTableHasTheContractColumns) {
 
 TEST(Section2dCli, OffsetsFileAndOutputFile) {
   const auto offsets = write_temp("seakeep_box.csv", "# box B=2 T=1\ny,z\n0,-1\n1,-1\n1,0\n");
-  const auto out = std::filesystem::temp_directory_path() / "seakeep_box_out.csv";
+  const auto out = scratch() / "seakeep_box_out.csv";
   std::filesystem::remove(out);
   const CliRun r = run("section2d --offsets " + offsets.string() + " --omega-range 0.5:2:4 -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -70,7 +80,7 @@ TEST(Section2dCli, OffsetsFileAndOutputFile) {
 
 TEST(Section2dCli, BadInputExitsWithStatusTwoAndNamesTheField) {
   const auto bad = write_temp("seakeep_bad.csv", "y,z\n0,-1\n0.5,0.3\n1,0\n");
-  const auto out = std::filesystem::temp_directory_path() / "seakeep_bad_out.csv";
+  const auto out = scratch() / "seakeep_bad_out.csv";
   std::filesystem::remove(out);
   CliRun r = run("section2d --offsets " + bad.string() + " --omega 1 -o " + out.string());
   EXPECT_EQ(r.status, 2);
