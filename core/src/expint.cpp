@@ -10,7 +10,8 @@
 // real axis and satisfies P' = P - 1/z (from E1'(z) = -e^{-z}/z, DLMF 6.2.1).
 //
 // Regions (boundaries chosen from error and timing scans against mpmath, about 1e5 points; the
-// reference data of tests/unit/core/expint_test.cpp samples them on both sides):
+// reference data of tests/unit/core/expint_test.cpp samples them on both sides), in order of
+// precedence:
 //   P only: |u - u_j| < 1 about the first 8 complex zeros of P, |u - u0| < 0.01 about its real
 //           zero                         Taylor series about the zero (keeps relative accuracy).
 //   |z - a| <= 0.4|a|, a = -2^{j/8} the nearest node, 0.125 <= |a| <= 41.5 (a cone of half-angle
