@@ -22,3 +22,8 @@ seakeep_target_options(rao_bench)
 add_executable(waves_synthesis_bench waves_synthesis_bench.cpp)
 target_link_libraries(waves_synthesis_bench PRIVATE seakeep::waves benchmark::benchmark benchmark::benchmark_main)
 seakeep_target_options(waves_synthesis_bench)
+
+# ACV kernel (issue 6).
+add_executable(acv_kernel_bench acv_kernel_bench.cpp)
+target_link_libraries(acv_kernel_bench PRIVATE seakeep::acv_kernel benchmark::benchmark benchmark::benchmark_main)
+seakeep_target_options(acv_kernel_bench)

@@ -39,6 +39,16 @@ seakeep_test(strip_theory_tests
   SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp
   LIBS seakeep::cli_lib)
 
+seakeep_test(acv_kernel_tests
+  SOURCES unit/acv_kernel/special_functions_test.cpp unit/acv_kernel/ks_physics_test.cpp
+          unit/acv_kernel/kernel_table_test.cpp unit/acv_kernel/vehicle_waves_test.cpp
+  LIBS seakeep::acv_kernel)
+# Three-method agreement (issue 6 acceptance): ~4 CPU minutes, one CTest case per (h, alpha).
+seakeep_test(acv_kernel_acceptance_tests
+  SOURCES unit/acv_kernel/ks_methods_test.cpp
+  LIBS seakeep::acv_kernel
+  LABELS slow)
+
 # waves (issue 7): unit, validation (seed 000 Tables 6-7, Cauchy-Poisson) and CLI contract tests
 seakeep_test(waves_tests
   SOURCES unit/waves/spectrum_test.cpp unit/waves/response_spectrum_test.cpp unit/waves/synthesis_test.cpp
@@ -52,3 +62,8 @@ seakeep_test(waves_cli_tests
   SOURCES regression/waves_cli_test.cpp
   LIBS seakeep::core nlohmann_json::nlohmann_json)
 add_dependencies(waves_cli_tests seakeep)
+
+seakeep_test(kernel_cli_tests
+  SOURCES regression/kernel_cli_test.cpp
+  LIBS seakeep::acv_kernel)
+add_dependencies(kernel_cli_tests seakeep)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   seakeep::cli::register_section2d(app, action);
   seakeep::cli::register_rao(app, action);
   seakeep::cli::register_waves(app, action);
+  seakeep::cli::register_kernel(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

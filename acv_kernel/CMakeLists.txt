@@ -1,0 +1,26 @@
+# ACV impulse wave kernel KS(Rx, Ry, t) (issue 6; theory: shared/design/THEORY-acv-kernel.md).
+add_library(seakeep_acv_kernel
+  src/bessel_miller.cpp
+  src/cn_coefficients.cpp
+  src/kernel_params.cpp
+  src/ks_direct.cpp
+  src/ks_evaluate.cpp
+  src/ks_fft.cpp
+  src/ks_series.cpp
+  src/kernel_table.cpp
+  src/table_file.cpp
+  src/vehicle_waves.cpp
+  src/panel_quadrature.cpp
+  src/pressure_patch.cpp)
+add_library(seakeep::acv_kernel ALIAS seakeep_acv_kernel)
+target_include_directories(seakeep_acv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seakeep_acv_kernel PUBLIC seakeep::core PRIVATE Threads::Threads)
+seakeep_target_options(seakeep_acv_kernel)
+
+# The tabulate configuration reader (TOML) is kept apart so the kernel itself needs only core and Boost.
+find_package(tomlplusplus REQUIRED)
+add_library(seakeep_acv_kernel_config src/table_config.cpp)
+add_library(seakeep::acv_kernel_config ALIAS seakeep_acv_kernel_config)
+target_link_libraries(seakeep_acv_kernel_config PUBLIC seakeep::acv_kernel PRIVATE tomlplusplus::tomlplusplus)
+seakeep_target_options(seakeep_acv_kernel_config)

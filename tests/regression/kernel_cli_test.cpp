@@ -1,0 +1,133 @@
+// The `seakeep kernel` command-line contract (issue 6, "CLI"): eval CSV t,rx,ry,ks for the
+// Cartesian product; tabulate / info / export / waves; exit status 2 naming the field on bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "seakeep/acv_kernel/kernel_table.hpp"
+#include "seakeep/acv_kernel/ks_kernel.hpp"
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto err_file = dir / ("seakeep_kernel_cli_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
+  CliRun r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+std::string temp(const std::string& name, const std::string& text = {}) {
+  const auto path = std::filesystem::temp_directory_path() / ("seakeep_kernel_" + name);
+  if (!text.empty()) std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+namespace ak = seakeep::acv_kernel;
+
+TEST(KernelCli, EvalPrintsCartesianProductMatchingTheLibrary) {
+  const CliRun r = run("kernel eval --depth 1 --alpha 5 --beta 0.5 --t 1,6 --rx 0.5,-3 --ry 0,1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,rx,ry,ks");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double t, x, y, ks;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &ks), 4) << line;
+    EXPECT_NEAR(ks, ak::ks_series({1.0, 5.0, 0.5}, x, y, t).value, 1e-9);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
+  for (const char* m : {"direct", "fft"}) {
+    const CliRun d = run(std::string("kernel eval --depth 0.5 --alpha 10 --beta 0.5 --t 2 --rx 1.5 --ry 0.5 --method ") + m);
+    ASSERT_EQ(d.status, 0) << d.err;
+    double ks = 0;
+    ASSERT_EQ(std::sscanf(d.out.c_str(), "t,rx,ry,ks\n%*[^,],%*[^,],%*[^,],%lf", &ks), 1);
+    EXPECT_NEAR(ks, ak::ks_series({0.5, 10.0, 0.5}, 1.5, 0.5, 2.0).value, 1e-7) << m;
+  }
+}
+
+TEST(KernelCli, BadInputExitsTwoNamingTheField) {
+  EXPECT_EQ(run("kernel eval --depth 1 --alpha -5 --beta 0.5 --t 1 --rx 0 --ry 0").status, 2);
+  const CliRun m = run("kernel eval --depth 1 --alpha 5 --beta 0.5 --t 1 --rx 0 --ry 0 --method magic");
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("method"), std::string::npos);
+  EXPECT_EQ(run("kernel eval --depth 1 --alpha 5 --beta 0.5 --t 1,x --rx 0 --ry 0").status, 2);
+  const std::string bad = temp("bad.toml", "depth = 1.0\nalpha = 5.0\nbeta = 0.5\ntimes = [1.0]\nrx = [0.0]\nry = [0.0]\ncolour = 3\n");
+  const CliRun c = run("kernel tabulate " + bad + " -o " + temp("never.kst"));
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("colour"), std::string::npos);
+  EXPECT_NE(c.err.find(":7"), std::string::npos) << c.err;
+  EXPECT_FALSE(std::filesystem::exists(temp("never.kst")));
+}
+
+TEST(KernelCli, TabulateInfoExportWaves) {
+  // Table at the report's convolution times for a short history (dtau = 0.25, nt = 4).
+  const std::string cfg = temp("cfg.toml",
+                               "depth = 1.0\nalpha = 5.0\nbeta = 0.5\nmethod = \"fft\"\n"
+                               "times = [0.125, 0.25, 0.375, 0.5, 0.75, 1.0]\n"
+                               "rx = { start = 0.0, stop = 6.0, step = 0.1 }\nry = { start = 0.0, stop = 1.5, step = 0.1 }\n");
+  const std::string table = temp("t.kst");
+  ASSERT_EQ(run("kernel tabulate " + cfg + " -o " + table).status, 0);
+  const CliRun info = run("kernel info " + table);
+  ASSERT_EQ(info.status, 0);
+  EXPECT_NE(info.out.find("alpha = 5"), std::string::npos);
+  const std::string csv = temp("t.csv");
+  ASSERT_EQ(run("kernel export " + table + " -o " + csv).status, 0);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,rx,ry,ks");
+  // A corrupted table is refused by its checksum.
+  std::string bytes;
+  {
+    std::ifstream b(table, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(b), {});
+  }
+  bytes[bytes.size() / 3] ^= 0x10;
+  const std::string broken = temp("broken.kst");
+  std::ofstream(broken, std::ios::binary) << bytes;
+  const CliRun bad = run("kernel info " + broken);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("checksum"), std::string::npos);
+  // Waves: a craft at rest; zeta' = -sum w_n KS_n by the library on the same table.
+  const std::string track = temp("track.csv", "t,x,y,heading\n0,0,0,0\n1,0,0,0\n2,0,0,0\n");
+  const std::string points = temp("points.csv", "x,y\n0.3,0.2\n");
+  const std::string heights = temp("h.csv");
+  const CliRun w = run("kernel waves --table " + table + " --track " + track + " --points " + points + " -o " + heights);
+  ASSERT_EQ(w.status, 0) << w.err;
+  std::ifstream h(heights);
+  std::string line;
+  std::getline(h, line);
+  EXPECT_EQ(line, "t,x,y,zeta_nd");
+  double t = 0, x = 0, y = 0, z = 0;
+  while (std::getline(h, line)) std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z);
+  EXPECT_EQ(t, 2.0);
+  // History 1 with the cushion on since t = 0: zeta' = -int_0^1 KS ds (Simpson, dtau = 0.25).
+  EXPECT_NEAR(z, -ak::ks_series_time_integral({1.0, 5.0, 0.5}, 0.3, 0.2, 1.0).value, 2e-3);
+}
