@@ -2,6 +2,8 @@
 // Cartesian product; tabulate / info / export / waves; exit status 2 naming the field on bad input.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -16,30 +18,12 @@
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto err_file = dir / ("seakeep_kernel_cli_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+using seakeep::test::CliRun;
+using seakeep::test::run;
+using seakeep::test::scratch;
 
 std::string temp(const std::string& name, const std::string& text = {}) {
-  const auto path = std::filesystem::temp_directory_path() / ("seakeep_kernel_" + name);
+  const auto path = scratch() / ("seakeep_kernel_" + name);
   if (!text.empty()) std::ofstream(path) << text;
   return path.string();
 }

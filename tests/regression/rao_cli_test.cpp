@@ -2,6 +2,8 @@
 // case files refused with the key named, exit status 2 and nothing written.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,24 +15,13 @@
 
 namespace {
 
-// A scratch folder of this process, so that concurrent test runs never share files.
-std::filesystem::path scratch() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("seakeep_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
 namespace fs = std::filesystem;
+using seakeep::test::scratch;
 
 int run(const std::string& args, std::string& err) {
-  const fs::path err_file = scratch() / "seakeep_rao_err.txt";
-  const int status = std::system((std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string()).c_str());
-  std::ifstream in(err_file);
-  err.assign(std::istreambuf_iterator<char>(in), {});
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = seakeep::test::run(args);
+  err = r.err;
+  return r.status;
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {

@@ -2,6 +2,8 @@
 // units, exit status 2 with file/line/field on bad input, no output file left behind on error.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,37 +15,9 @@
 
 namespace {
 
-// A scratch folder of this process, so that concurrent test runs never share files.
-std::filesystem::path scratch() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("seakeep_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const auto dir = scratch();
-  const auto err_file = dir / ("seakeep_cli_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+using seakeep::test::CliRun;
+using seakeep::test::run;
+using seakeep::test::scratch;
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const auto path = scratch() / name;

@@ -3,6 +3,8 @@
 // exit status 2 on bad input; the spectrum CSV header and its m0.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -16,26 +18,9 @@
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const auto err_file = std::filesystem::temp_directory_path() / ("seakeep_waves_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(err), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+using seakeep::test::CliRun;
+using seakeep::test::run;
+using seakeep::test::scratch;
 
 }  // namespace
 

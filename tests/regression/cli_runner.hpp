@@ -1,0 +1,49 @@
+// Running the seakeep executable from command-line contract tests: exit status, standard output
+// and standard error of one call, and a scratch folder of this process (so that concurrent test
+// runs never share files).
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace seakeep::test {
+
+inline std::filesystem::path scratch() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("seakeep_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `seakeep ARGS` (SEAKEEP_CLI_PATH), capturing both streams.
+inline CliRun run(const std::string& args) {
+  static int calls = 0;
+  const auto err_file = scratch() / ("stderr_" + std::to_string(++calls));
+  const std::string command = std::string(SEAKEEP_CLI_PATH) + " " + args + " 2>" + err_file.string();
+  CliRun r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+}  // namespace seakeep::test
