@@ -129,8 +129,9 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
         hi = std::max(hi, we);
       }
   const double floor = 0.2 * std::sqrt(c.g / hydro.length_waterline);
-  lo = std::max(lo, floor);
-  hi = std::max(hi, 1.5 * lo);
+  // A hair of margin: strip theory recomputes omega_e in another order of operations.
+  lo = std::max(lo, floor) * (1.0 - 1e-9);
+  hi = std::max(hi, 1.5 * lo) * (1.0 + 1e-9);
   strip::DatabaseOptions dbo;
   dbo.frank.segments = c.segments;
   dbo.frank.scheme = c.plain_scheme ? strip::FrankScheme::Plain : strip::FrankScheme::Default;
