@@ -14,6 +14,7 @@ seakeep_target_options(seakeep_cli_lib)
 
 add_executable(seakeep
   src/main.cpp
+  src/cmd_hull.cpp
   src/cmd_rao.cpp
   src/cmd_section2d.cpp
   src/cmd_waves.cpp

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   seakeep::cli::Action action;
   seakeep::cli::register_section2d(app, action);
   seakeep::cli::register_rao(app, action);
+  seakeep::cli::register_hull(app, action);
   seakeep::cli::register_waves(app, action);
   seakeep::cli::register_kernel(app, action);
   try {

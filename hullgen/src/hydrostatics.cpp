@@ -56,13 +56,16 @@ Hydrostatics compute_hydrostatics(const Hull& hull, const FloatingPosition& posi
   h.kg = kg;
   h.gmt = h.kb + h.bmt - kg;
   h.gml = h.kb + h.bml - kg;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  // Waterline length: from the last dry station before the first immersed one to the first dry
+  // one after the last (a hull that narrows to zero width at its ends, like the Wigley).
+  std::size_t first = s.x.size(), last = 0;
   for (std::size_t i = 0; i < s.x.size(); ++i)
     if (s.area[i] > 0.0) {
-      lo = std::min(lo, s.x[i]);
-      hi = std::max(hi, s.x[i]);
+      first = std::min(first, i);
+      last = i;
       h.max_beam = std::max(h.max_beam, s.b[i]);
     }
+  const double lo = s.x[first > 0 ? first - 1 : first], hi = s.x[last + 1 < s.x.size() ? last + 1 : last];
   h.length_waterline = hi - lo;
   return h;
 }
