@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hull_to_strip.hpp"
+#include "rao_job.hpp"
 #include "seakeep/core/constants.hpp"
 #include "seakeep/hullgen/hydrostatics.hpp"
 #include "seakeep/hullgen/parametric.hpp"
@@ -104,3 +105,26 @@ TEST(StripWigley, TimmanNewmanReciprocityWithoutTransomTerms) {
   // And the speed terms really act: A35 differs from A53 at speed.
   EXPECT_GT(std::abs(plus.added_mass(2, 4) - plus.added_mass(4, 2)), 1e-3 * std::abs(plus.added_mass(2, 4)));
 }
+
+TEST(StripWigley, TablesAreBitwiseIdenticalForAnyThreadCount) {
+  // The sectional database and the condition loop write every result into its own slot, so the
+  // tables must not depend on the number of threads (issue "Strip theory and RAOs").
+  cli::CaseFile c;
+  c.generator = "wigley";
+  c.stations = 21;
+  c.draft = 0.1875;
+  c.kg = 0.10;
+  c.kxx = 0.12;
+  c.kyy = c.kzz = 0.75;
+  c.rho = kRho;
+  c.g = kG;
+  c.segments = 16;
+  c.frequencies = 16;
+  c.speeds = {0.0, 1.2};
+  c.headings = {core::kPi, 0.75 * core::kPi, 0.25 * core::kPi};
+  c.omegas = {2.5, 4.0, 6.0, 9.0};
+  const auto one = cli::run_rao_case(c, 1), three = cli::run_rao_case(c, 3);
+  ASSERT_EQ(one.files.size(), three.files.size());
+  for (const auto& [name, content] : one.files) EXPECT_TRUE(content == three.files.at(name)) << name;
+}
+
