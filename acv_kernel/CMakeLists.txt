@@ -1,5 +1,6 @@
 # ACV impulse wave kernel KS(Rx, Ry, t) (issue 6; theory: shared/design/THEORY-acv-kernel.md).
-add_library(seakeep_acv_kernel
+seakeep_part(acv_kernel
+  SOURCES
   src/bessel_miller.cpp
   src/cn_coefficients.cpp
   src/kernel_params.cpp
@@ -11,12 +12,9 @@ add_library(seakeep_acv_kernel
   src/table_file.cpp
   src/vehicle_waves.cpp
   src/panel_quadrature.cpp
-  src/pressure_patch.cpp)
-add_library(seakeep::acv_kernel ALIAS seakeep_acv_kernel)
-target_include_directories(seakeep_acv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seakeep_acv_kernel PUBLIC seakeep::core PRIVATE Threads::Threads)
-seakeep_target_options(seakeep_acv_kernel)
+  src/pressure_patch.cpp
+  PUBLIC_LIBS seakeep::core
+  PRIVATE_LIBS Threads::Threads)
 
 # The tabulate configuration reader (TOML) is kept apart so the kernel itself needs only core and Boost.
 find_package(tomlplusplus REQUIRED)

@@ -1,4 +1,5 @@
-add_library(seakeep_waves
+seakeep_part(waves
+  SOURCES
   src/spectrum.cpp
   src/spreading.cpp
   src/statistics.cpp
@@ -7,9 +8,5 @@ add_library(seakeep_waves
   src/realisation.cpp
   src/synthesis.cpp
   src/deterministic.cpp
-  src/explosion.cpp)
-add_library(seakeep::waves ALIAS seakeep_waves)
-target_include_directories(seakeep_waves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seakeep_waves PUBLIC seakeep::core)
-seakeep_target_options(seakeep_waves)
+  src/explosion.cpp
+  PUBLIC_LIBS seakeep::core)
