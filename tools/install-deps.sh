@@ -8,5 +8,7 @@ apt-get install -y -qq --no-install-recommends \
   g++ cmake ninja-build make \
   libeigen3-dev libboost-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
+  libcgal-dev libgmp-dev libmpfr-dev libsuitesparse-dev \
+  libplplot-dev plplot-driver-cairo chromium fonts-dejavu-core \
   clang libclang-rt-14-dev \
   python3 python3-mpmath >/dev/null

@@ -30,20 +30,29 @@ Matrix6d mass_matrix(const MassProperties& p) {
   return m;
 }
 
-MotionResponse solve_motions(const StripForces& f, const MotionSystem& s) {
+MotionResponse solve_motions(const StripForces& f, const MotionSystem& s,
+                             std::span<const core::ForceContribution> extra) {
   MotionResponse out;
   const double w = std::abs(f.omega_e);
+  Matrix6d added_mass = f.added_mass;
   Matrix6d damping = f.damping + s.external_damping;
-  const double c44 = s.restoring(3, 3) + s.external_stiffness(3, 3);
+  Matrix6d stiffness = s.restoring + s.external_stiffness;
+  Vector6cd force = f.excitation;
+  for (const auto& c : extra) {
+    added_mass += c.added_mass;
+    damping += c.damping;
+    stiffness += c.stiffness;
+    force += c.force;
+  }
+  const double c44 = stiffness(3, 3);
   if (s.roll_damping_fraction > 0.0 && c44 > 0.0) {
-    out.roll_damping_added = 2.0 * s.roll_damping_fraction * std::sqrt((s.mass(3, 3) + f.added_mass(3, 3)) * c44);
+    out.roll_damping_added = 2.0 * s.roll_damping_fraction * std::sqrt((s.mass(3, 3) + added_mass(3, 3)) * c44);
     damping(3, 3) += out.roll_damping_added;
   }
-  const Eigen::Matrix<cd, 6, 6> system = (-w * w * (s.mass + f.added_mass) + (s.restoring + s.external_stiffness)).cast<cd>() +
-                                         cd(0.0, w) * damping.cast<cd>();
+  const core::Matrix6cd system = (-w * w * (s.mass + added_mass) + stiffness).cast<cd>() + cd(0.0, w) * damping.cast<cd>();
   // Sway..yaw (indices 1..5); surge decoupled and not modelled.
   const Eigen::Matrix<cd, 5, 5> a = system.block<5, 5>(1, 1);
-  const Eigen::Matrix<cd, 5, 1> b = f.excitation.segment<5>(1);
+  const Eigen::Matrix<cd, 5, 1> b = force.segment<5>(1);
   out.motion.segment<5>(1) = a.fullPivLu().solve(b);
   return out;
 }

@@ -2,6 +2,9 @@
 // operators. Ship axes about O, the origin in the waterplane on the vertical through G.
 #pragma once
 
+#include <span>
+
+#include "seakeep/core/force_contribution.hpp"
 #include "seakeep/strip/strip_theory.hpp"
 
 namespace seakeep::strip {
@@ -31,7 +34,8 @@ struct MotionResponse {
 };
 
 // Solves [-w^2 (M + A) + i w B + C] eta = F at |omega_e| for sway..yaw (surge is not covered by
-// strip theory and is left zero).
-MotionResponse solve_motions(const StripForces& forces, const MotionSystem& system);
+// strip theory and is left zero). `extra` terms (foils, viscous models) are added to A, B, C, F.
+MotionResponse solve_motions(const StripForces& forces, const MotionSystem& system,
+                             std::span<const core::ForceContribution> extra = {});
 
 }  // namespace seakeep::strip

@@ -14,12 +14,13 @@
 
 #include <Eigen/Dense>
 
+#include "seakeep/core/force_contribution.hpp"
 #include "seakeep/strip/section_database.hpp"
 
 namespace seakeep::strip {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
+using core::Matrix6d;
+using core::Vector6cd;
 
 struct StripOptions {
   bool transom_terms = true;  // include the aftermost-section terms
