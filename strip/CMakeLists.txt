@@ -5,6 +5,7 @@ seakeep_part(strip
   src/green_deep.cpp
   src/section_database.cpp
   src/motions.cpp
+  src/roll_damping.cpp
   src/section_mesh.cpp
   src/section_offsets.cpp
   src/strip_theory.cpp

@@ -2,7 +2,11 @@
 // operators. Ship axes about O, the origin in the waterplane on the vertical through G.
 #pragma once
 
+#include <array>
+#include <functional>
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "seakeep/core/force_contribution.hpp"
 #include "seakeep/strip/strip_theory.hpp"
@@ -37,5 +41,41 @@ struct MotionResponse {
 // strip theory and is left zero). `extra` terms (foils, viscous models) are added to A, B, C, F.
 MotionResponse solve_motions(const StripForces& forces, const MotionSystem& system,
                              std::span<const core::ForceContribution> extra = {});
+
+// Quasi-linear (equivalent-linearised) solution, THEORY-strip 5.4: terms that depend on the motion
+// amplitude (viscous roll damping, foil drag) are evaluated at an estimate, the linear system is
+// solved, and the estimate is updated with relaxation until estimate and solution agree.
+struct QuasiLinearCriteria {
+  // Converged when, for every mode j, |computed_j - estimated_j| <= max(relative_j |computed_j|,
+  // absolute_j); amplitudes for the stated wave amplitude, m or rad.
+  std::array<double, 6> relative{1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3};
+  std::array<double, 6> absolute{1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
+  int max_iterations = 30;
+  double relaxation = 0.5;      // estimate += relaxation * (computed - estimate); 1 = plain substitution
+  double start_cap_roll = 0.2;  // rad: the first roll estimate is capped here (THEORY-strip 5.4 step 1)
+  void validate() const;
+};
+
+struct QuasiLinearStep {
+  Eigen::Matrix<double, 6, 1> estimated;  // amplitudes the terms were evaluated at
+  Eigen::Matrix<double, 6, 1> computed;   // amplitudes the solution then gave
+};
+
+struct QuasiLinearResponse {
+  MotionResponse response;                     // per unit wave amplitude
+  std::vector<core::ForceContribution> terms;  // the amplitude-dependent terms of the last solve
+  std::vector<QuasiLinearStep> history;
+  bool converged = false;
+};
+
+// Motion (complex, for the stated wave amplitude: m, rad) -> the amplitude-dependent terms.
+using AmplitudeTerms = std::function<std::vector<core::ForceContribution>(const Vector6cd& motion)>;
+
+// `fixed` terms do not depend on the amplitude. `initial` amplitudes (m, rad) replace the default
+// start, the solution without amplitude-dependent terms with roll capped at start_cap_roll.
+QuasiLinearResponse solve_quasi_linear(const StripForces& forces, const MotionSystem& system, double wave_amplitude,
+                                       const AmplitudeTerms& terms, const QuasiLinearCriteria& criteria,
+                                       std::span<const core::ForceContribution> fixed = {},
+                                       const std::optional<Eigen::Matrix<double, 6, 1>>& initial = std::nullopt);
 
 }  // namespace seakeep::strip
