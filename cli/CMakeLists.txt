@@ -5,6 +5,7 @@ add_library(seakeep_cli_lib STATIC
   src/args.cpp
   src/case_file.cpp
   src/rao_job.cpp
+  src/roll_damping_model.cpp
   src/hull_to_strip.cpp
   src/output.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)

@@ -36,7 +36,7 @@ seakeep_test(hullgen_tests
   LIBS seakeep::hullgen)
 
 seakeep_test(strip_theory_tests
-  SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp
+  SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp validation/roll_damping_effect_test.cpp
   LIBS seakeep::cli_lib)
 
 seakeep_test(acv_kernel_tests

@@ -205,7 +205,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
 
   // [conditions]
   const toml::table* cond = r.table("conditions", true);
-  r.only(*cond, "conditions", {"speeds", "speeds_knots", "froude", "headings", "omega", "periods", "lambda_over_L", "wave_amplitude"});
+  r.only(*cond, "conditions", {"speeds", "speeds_knots", "froude", "headings", "omega", "periods", "lambda_over_L", "wave_amplitude", "wave_slope"});
   const auto speeds = r.numbers(cond, "conditions", "speeds"), knots = r.numbers(cond, "conditions", "speeds_knots"),
              froude = r.numbers(cond, "conditions", "froude");
   if (speeds.has_value() + knots.has_value() + froude.has_value() != 1)
@@ -252,6 +252,12 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
   std::sort(c.omegas.begin(), c.omegas.end());
   c.wave_amplitude = r.number(cond, "conditions", "wave_amplitude").value_or(1.0);
   core::check::positive(c.wave_amplitude, "conditions.wave_amplitude", r.where(r.node(cond, "wave_amplitude")));
+  if (const auto slope = r.number(cond, "conditions", "wave_slope")) {
+    if (r.node(cond, "wave_amplitude"))
+      throw InputError(r.where(r.node(cond, "wave_slope")), "conditions.wave_slope", "give wave_amplitude or wave_slope, not both");
+    core::check::in_range(*slope, 1e-6, 0.5, "conditions.wave_slope", r.where(r.node(cond, "wave_slope")));
+    c.wave_slope = *slope;
+  }
 
   // [sections], [strip], [damping], [output]
   const toml::table* sections = r.table("sections", false);
@@ -269,9 +275,43 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
   if (const auto n = r.number(st, "strip", "frequencies"))
     c.frequencies = to_count(*n, "strip.frequencies", r.where(r.node(st, "frequencies")), 8);
   const toml::table* damping = r.table("damping", false);
-  if (damping) r.only(*damping, "damping", {"roll_fraction_critical"});
+  if (damping)
+    r.only(*damping, "damping", {"roll_fraction_critical", "roll_linear", "roll_quadratic", "ikeda", "bilge_keel_breadth",
+                                 "bilge_keel_x", "viscosity", "lift_kappa", "relaxation", "max_iterations", "tolerance"});
+  auto at = [&](const char* key) { return r.where(damping ? r.node(damping, key) : nullptr); };
   c.roll_damping_fraction = r.number(damping, "damping", "roll_fraction_critical").value_or(0.0);
-  core::check::in_range(c.roll_damping_fraction, 0.0, 1.0, "damping.roll_fraction_critical", r.where(damping ? r.node(damping, "roll_fraction_critical") : nullptr));
+  core::check::in_range(c.roll_damping_fraction, 0.0, 1.0, "damping.roll_fraction_critical", at("roll_fraction_critical"));
+  c.roll_linear = r.number(damping, "damping", "roll_linear").value_or(0.0);
+  core::check::non_negative(c.roll_linear, "damping.roll_linear", at("roll_linear"));
+  c.roll_quadratic = r.number(damping, "damping", "roll_quadratic").value_or(0.0);
+  core::check::non_negative(c.roll_quadratic, "damping.roll_quadratic", at("roll_quadratic"));
+  c.ikeda = r.boolean(damping, "damping", "ikeda").value_or(false);
+  c.bilge_keel_breadth = r.number(damping, "damping", "bilge_keel_breadth").value_or(0.0);
+  core::check::non_negative(c.bilge_keel_breadth, "damping.bilge_keel_breadth", at("bilge_keel_breadth"));
+  if (const auto x = r.numbers(damping, "damping", "bilge_keel_x")) {
+    if (x->size() != 2 || !((*x)[1] > (*x)[0]))
+      throw InputError(at("bilge_keel_x"), "damping.bilge_keel_x", "must be [x_aft, x_fore] in m with x_fore > x_aft");
+    c.bilge_keel_x_aft = (*x)[0];
+    c.bilge_keel_x_fore = (*x)[1];
+  }
+  if ((c.bilge_keel_breadth > 0.0) != (c.bilge_keel_x_fore > c.bilge_keel_x_aft))
+    throw InputError(at(c.bilge_keel_breadth > 0.0 ? "bilge_keel_breadth" : "bilge_keel_x"),
+                     c.bilge_keel_breadth > 0.0 ? "damping.bilge_keel_x" : "damping.bilge_keel_breadth",
+                     "bilge keels need both bilge_keel_breadth and bilge_keel_x");
+  if (c.bilge_keel_breadth > 0.0 && !c.ikeda)
+    throw InputError(at("bilge_keel_breadth"), "damping.bilge_keel_breadth", "bilge keels are modelled by Ikeda's method: set ikeda = true");
+  c.viscosity = r.number(damping, "damping", "viscosity").value_or(c.viscosity);
+  core::check::positive(c.viscosity, "damping.viscosity", at("viscosity"));
+  if (const auto k = r.text(damping, "damping", "lift_kappa")) {
+    if (*k != "ikeda" && *k != "seaway") throw InputError(at("lift_kappa"), "damping.lift_kappa", "must be ikeda or seaway");
+    c.lift_kappa_seaway = *k == "seaway";
+  }
+  c.iteration_relaxation = r.number(damping, "damping", "relaxation").value_or(0.5);
+  if (!(c.iteration_relaxation > 0.0 && c.iteration_relaxation <= 1.0))
+    throw InputError(at("relaxation"), "damping.relaxation", "must lie in (0, 1]");
+  if (const auto n = r.number(damping, "damping", "max_iterations")) c.iteration_max = to_count(*n, "damping.max_iterations", at("max_iterations"), 1);
+  c.iteration_tolerance = r.number(damping, "damping", "tolerance").value_or(1e-3);
+  core::check::in_range(c.iteration_tolerance, 1e-12, 0.5, "damping.tolerance", at("tolerance"));
   const toml::table* output = r.table("output", false);
   if (output) {
     r.only(*output, "output", {"formats", "points"});

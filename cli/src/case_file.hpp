@@ -35,6 +35,7 @@ struct CaseFile {
   std::vector<double> headings;  // rad
   std::vector<double> omegas;    // wave frequencies, rad/s, increasing
   double wave_amplitude = 1.0;   // m, for amplitude-dependent terms
+  double wave_slope = 0.0;       // k zeta_a; when > 0 it sets zeta_a per frequency instead
 
   // [fluid]
   double rho = 1025.0;
@@ -47,6 +48,16 @@ struct CaseFile {
   bool transom_terms = true;
   bool speed_terms = true;
   double roll_damping_fraction = 0.0;  // fraction of critical roll damping added
+  double roll_linear = 0.0;            // N m s/rad, user B1 about G
+  double roll_quadratic = 0.0;         // N m s^2/rad^2, user B2 (equivalent-linearised)
+  bool ikeda = false;                  // Ikeda's viscous components (THEORY-strip 5)
+  double bilge_keel_breadth = 0.0;     // m, one keel
+  double bilge_keel_x_aft = 0.0, bilge_keel_x_fore = 0.0;  // m, hull axes
+  double viscosity = 1.1883e-6;        // m^2/s
+  bool lift_kappa_seaway = false;      // SEAWAY's smooth kappa fit instead of Ikeda's steps
+  double iteration_relaxation = 0.5;
+  int iteration_max = 30;
+  double iteration_tolerance = 1e-3;   // relative change of the roll amplitude (and 1e-4 rad absolute)
 
   // [output]
   std::vector<std::string> formats{"csv", "json"};

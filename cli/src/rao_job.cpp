@@ -11,6 +11,7 @@
 
 #include "hull_to_strip.hpp"
 #include "output.hpp"
+#include "roll_damping_model.hpp"
 #include "seakeep/core/atomic_file.hpp"
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
@@ -46,6 +47,11 @@ struct Condition {
   double speed, heading, omega;
   strip::StripForces forces;
   strip::MotionResponse motion;
+  // Viscous roll damping (when the case has some): the wave amplitude used, the roll amplitude the
+  // damping was evaluated at, the quasi-linear iteration's count and outcome.
+  double wave_amplitude = 0.0, roll_amplitude = 0.0;
+  int iterations = 0;
+  bool converged = true;
 };
 
 // WAMIT numeric files (FORMATS.md; WAMIT manual ch. 3) for zero speed, ULEN = 1 m, so the
@@ -148,6 +154,11 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   system.mass = strip::mass_matrix({hydro.displacement, zg, c.kxx, c.kyy, c.kzz, 0.0});
   system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
   system.roll_damping_fraction = c.roll_damping_fraction;
+  const RollDampingModel roll(c, hull, position, hydro, x_g);
+  strip::QuasiLinearCriteria criteria;
+  criteria.relative.fill(c.iteration_tolerance);
+  criteria.max_iterations = c.iteration_max;
+  criteria.relaxation = c.iteration_relaxation;
   strip::StripOptions so;
   so.rho = c.rho;
   so.g = c.g;
@@ -173,7 +184,24 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       for (int i; (i = next.fetch_add(1)) < total;) {
         Condition& k = conditions[i];
         k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so);
-        k.motion = strip::solve_motions(k.forces, system);
+        k.wave_amplitude = c.wave_slope > 0.0 ? c.wave_slope / k.forces.wavenumber : c.wave_amplitude;
+        if (roll.amplitude_dependent()) {
+          // THEORY-strip 5.4: iterate the equivalent-linear roll damping on the roll amplitude.
+          const auto terms = [&](const strip::Vector6cd& m) {
+            return std::vector<core::ForceContribution>{roll.contribution(k.forces.omega_e, k.speed, std::abs(m(3)))};
+          };
+          const auto q = strip::solve_quasi_linear(k.forces, system, k.wave_amplitude, terms, criteria);
+          k.motion = q.response;
+          k.roll_amplitude = q.history.back().estimated(3);
+          k.iterations = static_cast<int>(q.history.size());
+          k.converged = q.converged;
+        } else if (roll.active()) {
+          const core::ForceContribution linear = roll.contribution(k.forces.omega_e, k.speed, 0.0);
+          k.motion = strip::solve_motions(k.forces, system, {&linear, 1});
+          k.roll_amplitude = std::abs(k.motion.motion(3)) * k.wave_amplitude;
+        } else {
+          k.motion = strip::solve_motions(k.forces, system);
+        }
         ++done;
       }
     } catch (...) {
@@ -234,6 +262,27 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       }
     }
   }
+  // Viscous roll damping per condition: the components at the roll amplitude they were evaluated at.
+  std::ostringstream rd;
+  if (roll.active()) {
+    rd << "speed,heading,omega,omega_e,wave_amplitude,roll_amplitude,b44_potential,friction,eddy,lift,"
+          "bilge_keel_normal,bilge_keel_hull,user,viscous_total,iterations,converged\n";
+    int failed = 0;
+    for (const Condition& k : conditions) {
+      const RollDampingBreakdown b = roll.at(k.forces.omega_e, k.speed, k.roll_amplitude);
+      rd << csv_number(k.speed) << ',' << csv_number(degrees(k.heading)) << ',' << csv_number(k.omega) << ','
+         << csv_number(k.forces.omega_e) << ',' << csv_number(k.wave_amplitude) << ',' << csv_number(k.roll_amplitude) << ','
+         << csv_number(k.forces.damping(3, 3)) << ',' << csv_number(b.ikeda.friction) << ',' << csv_number(b.ikeda.eddy)
+         << ',' << csv_number(b.ikeda.lift) << ',' << csv_number(b.ikeda.bilge_keel_normal) << ','
+         << csv_number(b.ikeda.bilge_keel_hull) << ',' << csv_number(b.user) << ',' << csv_number(b.total()) << ','
+         << k.iterations << ',' << (k.converged ? 1 : 0) << '\n';
+      if (!k.converged) ++failed;
+    }
+    if (failed > 0)
+      out.warnings.push_back("roll-damping iteration did not converge in " + std::to_string(c.iteration_max) +
+                             " iterations for " + std::to_string(failed) + " of " + std::to_string(conditions.size()) +
+                             " conditions (converged = 0 in roll_damping.csv)");
+  }
   const auto t2 = clock::now();
   out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_solve = std::chrono::duration<double>(t2 - t1).count();
@@ -272,6 +321,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       out.files["coefficients.csv"] = coef.str();
       out.files["excitation.csv"] = exc.str();
       if (!c.points.empty()) out.files["points.csv"] = pts.str();
+      if (roll.active()) out.files["roll_damping.csv"] = rd.str();
     } else if (f == "json") {
       out.files["hydrostatics.json"] = js.str();
     } else if (f == "wamit") {

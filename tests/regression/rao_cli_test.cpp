@@ -79,6 +79,13 @@ TEST(RaoCli, BadCaseFilesAreRefusedWithTheKeyNamed) {
       {"headings = [180.0, 90.0]", "headings = [3.14159]", "conditions.headings"},
       {"omega = [3.0, 5.0, 7.0]", "omega = [3.0, nan]", "conditions.omega"},
       {"rho = 1000.0", "rho = \"water\"", "fluid.rho"},
+      {"frequencies = 24", "frequencies = 24\n[damping]\nbilge_keel_breadth = 0.01\nbilge_keel_x = [1.0, 2.0]",
+       "damping.bilge_keel_breadth"},
+      {"frequencies = 24", "frequencies = 24\n[damping]\nikeda = \"yes\"", "damping.ikeda"},
+      {"frequencies = 24", "frequencies = 24\n[damping]\nikeda = true\nbilge_keel_breadth = 0.01\nbilge_keel_x = [2.0, 1.0]",
+       "damping.bilge_keel_x"},
+      {"frequencies = 24", "frequencies = 24\n[damping]\nroll_quadratic = -1.0", "damping.roll_quadratic"},
+      {"omega = [3.0, 5.0, 7.0]", "omega = [3.0, 5.0, 7.0]\nwave_amplitude = 0.1\nwave_slope = 0.05", "conditions.wave_slope"},
   };
   for (const Bad& b : cases) {
     std::string text = kGoodCase;
