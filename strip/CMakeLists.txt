@@ -10,4 +10,5 @@ seakeep_part(strip
   src/section_offsets.cpp
   src/strip_theory.cpp
   src/section_shape.cpp
+  src/surge.cpp
   PUBLIC_LIBS seakeep::core)

@@ -73,15 +73,15 @@ void write_wamit(const std::vector<Condition>& conditions, const strip::MotionSy
     const double per = 2.0 * core::kPi / k.omega;
     if (std::find(done_periods.begin(), done_periods.end(), per) == done_periods.end()) {
       done_periods.push_back(per);
-      for (int i = 1; i < 6; ++i)
-        for (int j = 1; j < 6; ++j) {
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
           const double a = k.forces.added_mass(i, j) / c.rho, b = k.forces.damping(i, j) / (c.rho * k.omega);
           if (a == 0.0 && b == 0.0) continue;
           std::snprintf(line, sizeof line, "%14.6E %5d %5d %14.6E %14.6E\n", per, i + 1, j + 1, a, b);
           one << line;
         }
     }
-    for (int i = 1; i < 6; ++i) {
+    for (int i = 0; i < 6; ++i) {
       const std::complex<double> x = k.forces.excitation(i) / (c.rho * c.g), r = k.motion.motion(i);
       std::snprintf(line, sizeof line, "%14.6E %10.4f %5d %14.6E %10.4f %14.6E %14.6E\n", per, degrees(k.heading), i + 1,
                     std::abs(x), degrees(std::arg(x)), x.real(), x.imag());
@@ -221,7 +221,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
     const strip::MotionResponse& m = k.motion;
     const std::string head = csv_number(k.speed) + "," + csv_number(degrees(k.heading)) + "," + csv_number(k.omega) + "," +
                              csv_number(f.omega_e) + ",";
-    for (int j = 1; j < 6; ++j) {
+    for (int j = 0; j < 6; ++j) {
       const std::complex<double> v = m.motion(j);
       const bool rotation = j >= 3;
       rao << head << kModes[j] << ',' << csv_number(std::abs(v)) << ',' << csv_number(phase_deg(v)) << ','
@@ -229,7 +229,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
           << (rotation ? "per_wave_slope" : "per_wave_amplitude") << ',' << (f.clipped ? 1 : 0) << '\n';
       exc << head << kModes[j] << ',' << csv_number(f.excitation(j).real()) << ',' << csv_number(f.excitation(j).imag())
           << ',' << csv_number(std::abs(f.excitation(j))) << ',' << csv_number(phase_deg(f.excitation(j))) << '\n';
-      for (int kk = 1; kk < 6; ++kk)
+      for (int kk = 0; kk < 6; ++kk)
         if (f.added_mass(j, kk) != 0.0 || f.damping(j, kk) != 0.0)
           coef << head << j + 1 << ',' << kk + 1 << ',' << csv_number(f.added_mass(j, kk)) << ','
                << csv_number(f.damping(j, kk)) << '\n';
@@ -289,8 +289,8 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
 
   std::ostringstream js;
   js << "{\n  \"conventions\": \"SI; ship axes x forward, y port, z up; origin O in the waterplane above G; "
-        "time factor exp(+i omega t); phases in degrees, leads relative to the wave crest at O; surge not computed "
-        "(strip theory)\",\n";
+        "time factor exp(+i omega t); phases in degrees, leads relative to the wave crest at O; surge from the "
+        "estimates of docs/conventions.md (Froude-Krylov, spheroid added mass, long-wave diffraction)\",\n";
   js << "  \"draft\": " << json_number(position.draft) << ",\n  \"trim_deg\": " << json_number(degrees(position.trim))
      << ",\n  \"x_ref\": " << json_number(x_ref) << ",\n  \"x_g\": " << json_number(x_g) << ",\n  \"kg\": "
      << json_number(c.kg) << ",\n";

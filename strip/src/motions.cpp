@@ -52,10 +52,7 @@ MotionResponse solve_motions(const StripForces& f, const MotionSystem& s,
     damping(3, 3) += out.roll_damping_added;
   }
   const core::Matrix6cd system = (-w * w * (s.mass + added_mass) + stiffness).cast<cd>() + cd(0.0, w) * damping.cast<cd>();
-  // Sway..yaw (indices 1..5); surge decoupled and not modelled.
-  const Eigen::Matrix<cd, 5, 5> a = system.block<5, 5>(1, 1);
-  const Eigen::Matrix<cd, 5, 1> b = force.segment<5>(1);
-  out.motion.segment<5>(1) = a.fullPivLu().solve(b);
+  out.motion = system.fullPivLu().solve(force);
   return out;
 }
 

@@ -7,8 +7,11 @@
 #include <optional>
 #include <thread>
 
+#include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/core/quadrature.hpp"
 #include "seakeep/strip/section_offsets.hpp"
+#include "seakeep/strip/surge.hpp"
 
 namespace seakeep::strip {
 
@@ -32,6 +35,24 @@ SectionDatabase::SectionDatabase(std::vector<StripStation> stations, DatabaseOpt
     if (off.empty()) continue;
     check_section_offsets(off, "station x = " + std::to_string(stations_[i].x));
     data_[i].solver = std::make_unique<FrankSolver>(polyline_section(off, "station"), options_.frank);
+  }
+  // Volume and the surge added-mass estimate: Lamb's spheroid of the station range's length and
+  // the diameter of the largest double-body section, pi D^2 / 4 = 2 A_max (strip/surge.hpp).
+  if (stations_.size() >= 2) {
+    std::vector<double> xs, areas, moments;
+    double a_max = 0.0;
+    for (const auto& st : stations_) {
+      const SurgePressure s0 = st.offsets.empty() ? SurgePressure{} : strip::surge_pressure(st.offsets, 0.0, 0.0);
+      xs.push_back(st.x);
+      areas.push_back(s0.area);
+      moments.push_back(s0.moment);
+      a_max = std::max(a_max, s0.area);
+    }
+    volume_ = core::integrate_samples(xs, areas);
+    if (volume_ > 0.0) centroid_z_ = core::integrate_samples(xs, moments) / volume_;
+    const double length = xs.back() - xs.front(), diameter = std::sqrt(8.0 * a_max / core::kPi);
+    if (volume_ > 0.0 && length > diameter)
+      surge_added_mass_ = spheroid_surge_coefficient(length / diameter) * options_.frank.rho * volume_;
   }
   // Parallel over stations: a solver's caches are filled by one thread only; every result has its
   // own slot, so the outcome does not depend on the thread count.
@@ -63,6 +84,10 @@ SectionDatabase::~SectionDatabase() = default;
 SectionDatabase::SectionDatabase(SectionDatabase&&) noexcept = default;
 
 bool SectionDatabase::wet(int i) const { return static_cast<bool>(data_[i].solver); }
+
+SurgePressure SectionDatabase::surge_pressure(int i, double k, double sin_mu) const {
+  return wet(i) ? strip::surge_pressure(stations_[i].offsets, k, sin_mu) : SurgePressure{};
+}
 
 const SectionCoefficients& SectionDatabase::grid_coefficients(int i, int frequency) const {
   return data_[i].solutions.at(frequency).coefficients();

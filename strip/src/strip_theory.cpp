@@ -85,6 +85,12 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
       h(m) = iw * (h_sign * cd(0.0, -o.rho * omega) * ex * t.incident[m]);
     }
     fk_integrand[i] = tm.transpose() * fk;
+    // Surge Froude-Krylov (strip/surge.hpp): i k cos(mu) rho g S E_x, conjugated with the wave,
+    // and its moment about O in pitch (S_z).
+    const cd surge_factor(0.0, (conjugate ? -1.0 : 1.0) * k * cos_mu * o.rho * o.g);
+    const SurgePressure sp = db.surge_pressure(i, k, sin_mu);
+    fk_integrand[i](0) = surge_factor * sp.area * ex;
+    fk_integrand[i](4) += surge_factor * sp.moment * ex;
     h_integrand[i] = (tm + (u / iw) * tp).transpose() * h;
     if (i == aft && o.transom_terms) {
       transom_k = u * tm.transpose() * c * (iw * tm - u * tp);
@@ -112,6 +118,18 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
   out.damping = -we * c6.imag();
   out.froude_krylov = fk_total;
   out.excitation = fk_total + h_total;
+  // Surge: spheroid added mass acting at the centroid depth z_c and the long-wave diffraction
+  // estimate F1_D = a11 / (rho V) F1_FK (strip/surge.hpp).
+  const double a11 = db.surge_added_mass(), zc = db.centroid_z();
+  out.added_mass(0, 0) += a11;
+  out.added_mass(0, 4) += a11 * zc;
+  out.added_mass(4, 0) += a11 * zc;
+  out.added_mass(4, 4) += a11 * zc * zc;
+  if (db.volume() > 0.0) {
+    const cd f1_d = fk_total(0) * (a11 / (o.rho * db.volume()));
+    out.excitation(0) += f1_d;
+    out.excitation(4) += zc * f1_d;
+  }
   return out;
 }
 

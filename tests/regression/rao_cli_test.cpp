@@ -65,7 +65,7 @@ TEST(RaoCli, WritesTheTablesWithTheContractColumns) {
   EXPECT_EQ(header.rfind("speed,heading,omega,omega_e,mode,amplitude,phase", 0), 0u) << header;
   int rows = 0;
   for (std::string line; std::getline(rao, line);) ++rows;
-  EXPECT_EQ(rows, 2 * 2 * 3 * 5);  // speeds x headings x omegas x modes (surge not computed)
+  EXPECT_EQ(rows, 2 * 2 * 3 * 6);  // speeds x headings x omegas x modes
 }
 
 TEST(RaoCli, BadCaseFilesAreRefusedWithTheKeyNamed) {

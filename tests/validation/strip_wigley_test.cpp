@@ -67,7 +67,19 @@ TEST(StripWigley, LongHeadWavesHeaveAndPitchFollowTheWave) {
     SCOPED_TRACE("U = " + std::to_string(speed));
     EXPECT_NEAR(std::abs(r.motion(2)), 1.0, 0.02);
     EXPECT_NEAR(std::abs(r.motion(4)) / k, 1.0, 0.02);
+    // Surge follows the orbital motion: |cos mu| = 1. In head seas the water under a crest moves
+    // towards -x and is furthest forward a quarter period later: surge = +i (phase lead 90 deg).
+    // At speed the pressure gradient still scales with omega^2 while the inertia goes with
+    // omega_e^2: surge -> (omega / omega_e)^2.
+    const double ratio = omega / f.omega_e;
+    EXPECT_NEAR(std::abs(r.motion(0)) / (ratio * ratio), 1.0, 0.02);
+    EXPECT_NEAR(std::arg(r.motion(0)), 0.5 * core::kPi, 0.02);
   }
+  // Following seas at rest: the same magnitude, the opposite direction.
+  const auto f = strip::strip_forces(*model().db, omega, 0.0, 0.0, options());
+  const auto r = strip::solve_motions(f, model().system);
+  EXPECT_NEAR(std::abs(r.motion(0)), 1.0, 0.02);
+  EXPECT_NEAR(std::arg(r.motion(0)), -0.5 * core::kPi, 0.02);
 }
 
 TEST(StripWigley, LongBeamWavesSwayAndRollFollowTheWave) {
@@ -82,6 +94,8 @@ TEST(StripWigley, LongBeamWavesSwayAndRollFollowTheWave) {
   EXPECT_NEAR(std::abs(r.motion(1)), 1.0, 0.03);
   EXPECT_NEAR(std::abs(r.motion(3)) / k, 1.0, 0.05);
   EXPECT_NEAR(std::abs(r.motion(2)), 1.0, 0.02);
+  // Beam seas push nothing along x (cos mu = 0); surge is driven only through pitch coupling.
+  EXPECT_LT(std::abs(f.excitation(0)), 1e-12 * std::abs(f.excitation(2)));
 }
 
 TEST(StripWigley, ZeroSpeedMatricesAreSymmetric) {

@@ -33,12 +33,12 @@ struct MotionSystem {
 };
 
 struct MotionResponse {
-  Vector6cd motion = Vector6cd::Zero();  // per unit wave amplitude: m/m, rad/m; surge not computed
+  Vector6cd motion = Vector6cd::Zero();  // per unit wave amplitude: m/m, rad/m
   double roll_damping_added = 0.0;       // the extra linear roll damping used [N m s/rad]
 };
 
-// Solves [-w^2 (M + A) + i w B + C] eta = F at |omega_e| for sway..yaw (surge is not covered by
-// strip theory and is left zero). `extra` terms (foils, viscous models) are added to A, B, C, F.
+// Solves [-w^2 (M + A) + i w B + C] eta = F at |omega_e| for all six modes (surge from the
+// estimates of strip/surge.hpp, coupled to pitch through the mass matrix). `extra` terms (foils, viscous models) are added to A, B, C, F.
 MotionResponse solve_motions(const StripForces& forces, const MotionSystem& system,
                              std::span<const core::ForceContribution> extra = {});
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "seakeep/strip/frank.hpp"
+#include "seakeep/strip/surge.hpp"
 
 namespace seakeep::strip {
 
@@ -44,12 +45,19 @@ class SectionDatabase {
   SectionTerms terms(int i, double omega, double k, double sin_mu) const;
   // Coefficients at a grid frequency (for output and tests).
   const SectionCoefficients& grid_coefficients(int i, int frequency) const;
+  // Surge (strip/surge.hpp): the sectional S and S_z, the displaced volume [m^3], the depth of
+  // its centroid below the waterline (z, negative) [m] and the spheroid surge added mass [kg].
+  SurgePressure surge_pressure(int i, double k, double sin_mu) const;
+  double volume() const { return volume_; }
+  double centroid_z() const { return centroid_z_; }
+  double surge_added_mass() const { return surge_added_mass_; }
 
  private:
   struct Station;
   std::vector<StripStation> stations_;
   DatabaseOptions options_;
   std::vector<Station> data_;
+  double volume_ = 0.0, centroid_z_ = 0.0, surge_added_mass_ = 0.0;
 };
 
 }  // namespace seakeep::strip

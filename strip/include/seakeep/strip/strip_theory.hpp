@@ -9,7 +9,8 @@
 // the last term being the transom (aftermost section) term. Excitation (THEORY-strip 3.3):
 //   F = int T^T f_FK dx + int (T + U/(i w) T')^T h dx + U/(i w) T_A^T h_A,
 //   h_j = i w H_j, H_j = -i rho w0 zeta_a E_x I_j (sectional Haskind, THEORY-strip 2.3).
-// Modes are surge..yaw (index 0..5); surge is not covered by strip theory and stays zero.
+// Modes are surge..yaw (index 0..5). Surge is not a sectional problem: its Froude-Krylov force,
+// added mass and diffraction come from the estimates of strip/surge.hpp.
 #pragma once
 
 #include <Eigen/Dense>
