@@ -144,7 +144,12 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   dbo.frank.rho = c.rho;
   dbo.frank.g = c.g;
   dbo.threads = threads;
-  for (int i = 0; i < c.frequencies; ++i) dbo.omega_grid.push_back(lo + (hi - lo) * i / (c.frequencies - 1));
+  // Geometric spacing: sectional coefficients change fastest at low frequency and approach their
+  // high-frequency limits slowly; against a 256-point reference on the rao_bench case, 64 geometric
+  // points interpolate the RAOs to 5.7e-4 of each curve's peak (64 uniform: 9.9e-4) and skip many
+  // costly high-frequency (lid) solves.
+  for (int i = 0; i < c.frequencies; ++i)
+    dbo.omega_grid.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (c.frequencies - 1)));
   const auto t0 = clock::now();
   const strip::SectionDatabase db(strip_stations(hull, position, x_g), dbo);
   const auto t1 = clock::now();
@@ -176,37 +181,46 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
     for (double mu : c.headings)
       for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}});
   const int total = static_cast<int>(conditions.size());
+  const int waves = static_cast<int>(c.headings.size() * c.omegas.size());  // conditions of one speed
   const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<int> next{0}, done{0};
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned id) {
     try {
-      for (int i; (i = next.fetch_add(1)) < total;) {
-        Condition& k = conditions[i];
-        k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so);
-        k.wave_amplitude = c.wave_slope > 0.0 ? c.wave_slope / k.forces.wavenumber : c.wave_amplitude;
-        if (roll.amplitude_dependent()) {
-          // THEORY-strip 5.4: iterate the equivalent-linear roll damping on the roll amplitude.
-          const auto terms = [&](const strip::Vector6cd& m) {
-            return std::vector<core::ForceContribution>{roll.contribution(k.forces.omega_e, k.speed, std::abs(m(3)))};
-          };
-          const auto q = strip::solve_quasi_linear(k.forces, system, k.wave_amplitude, terms, criteria);
-          k.motion = q.response;
-          k.roll_amplitude = q.history.back().estimated(3);
-          k.iterations = static_cast<int>(q.history.size());
-          k.converged = q.converged;
-        } else if (roll.active()) {
-          const core::ForceContribution linear = roll.contribution(k.forces.omega_e, k.speed, 0.0);
-          k.motion = strip::solve_motions(k.forces, system, {&linear, 1});
-          k.roll_amplitude = std::abs(k.motion.motion(3)) * k.wave_amplitude;
-        } else {
-          k.motion = strip::solve_motions(k.forces, system);
+      // One work item per (heading, frequency): the station data of that wave are built once and
+      // shared by all speeds (both signs of sin mu, for overtaking following seas).
+      for (int p; (p = next.fetch_add(1)) < waves;) {
+        strip::WaveCache cache[2];
+        for (std::size_t s = 0; s < c.speeds.size(); ++s) {
+          Condition& k = conditions[s * waves + p];
+          const double kw = k.omega * k.omega / c.g, we = k.omega - kw * k.speed * std::cos(k.heading);
+          strip::WaveCache& wave = cache[we < 0.0 ? 1 : 0];
+          if (wave.stations.empty()) wave = db.wave_cache(kw, (we < 0.0 ? -1.0 : 1.0) * std::sin(k.heading));
+          k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so, &wave);
+          k.wave_amplitude = c.wave_slope > 0.0 ? c.wave_slope / k.forces.wavenumber : c.wave_amplitude;
+          if (roll.amplitude_dependent()) {
+            // THEORY-strip 5.4: iterate the equivalent-linear roll damping on the roll amplitude.
+            const auto terms = [&](const strip::Vector6cd& m) {
+              return std::vector<core::ForceContribution>{roll.contribution(k.forces.omega_e, k.speed, std::abs(m(3)))};
+            };
+            const auto q = strip::solve_quasi_linear(k.forces, system, k.wave_amplitude, terms, criteria);
+            k.motion = q.response;
+            k.roll_amplitude = q.history.back().estimated(3);
+            k.iterations = static_cast<int>(q.history.size());
+            k.converged = q.converged;
+          } else if (roll.active()) {
+            const core::ForceContribution linear = roll.contribution(k.forces.omega_e, k.speed, 0.0);
+            k.motion = strip::solve_motions(k.forces, system, {&linear, 1});
+            k.roll_amplitude = std::abs(k.motion.motion(3)) * k.wave_amplitude;
+          } else {
+            k.motion = strip::solve_motions(k.forces, system);
+          }
+          ++done;
         }
-        ++done;
       }
     } catch (...) {
       errors[id] = std::current_exception();
-      next = total;
+      next = waves;
     }
   };
   std::vector<std::thread> pool;

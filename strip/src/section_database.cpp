@@ -85,15 +85,29 @@ SectionDatabase::SectionDatabase(SectionDatabase&&) noexcept = default;
 
 bool SectionDatabase::wet(int i) const { return static_cast<bool>(data_[i].solver); }
 
-SurgePressure SectionDatabase::surge_pressure(int i, double k, double sin_mu) const {
-  return wet(i) ? strip::surge_pressure(stations_[i].offsets, k, sin_mu) : SurgePressure{};
-}
 
 const SectionCoefficients& SectionDatabase::grid_coefficients(int i, int frequency) const {
   return data_[i].solutions.at(frequency).coefficients();
 }
 
+WaveCache SectionDatabase::wave_cache(double k, double sin_mu) const {
+  WaveCache c{k, sin_mu, std::vector<StationWave>(data_.size())};
+  for (std::size_t i = 0; i < data_.size(); ++i) {
+    const Station& s = data_[i];
+    if (!s.solver) continue;
+    c.stations[i] = {s.solver->incident_weights(k, sin_mu), s.solver->froude_krylov(k, sin_mu),
+                     strip::surge_pressure(stations_[i].offsets, k, sin_mu)};
+  }
+  return c;
+}
+
 SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu) const {
+  if (!wet(i)) return SectionTerms{};
+  const Station& s = data_[i];
+  return terms(i, omega, {s.solver->incident_weights(k, sin_mu), s.solver->froude_krylov(k, sin_mu), {}});
+}
+
+SectionTerms SectionDatabase::terms(int i, double omega, const StationWave& wave) const {
   SectionTerms t{};
   const Station& s = data_[i];
   if (!s.solver) return t;
@@ -109,7 +123,7 @@ SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu
     for (int b = 0; b < 4; ++b)
       if (b != a) weight[a] *= (w - grid[j0 + b]) / (grid[j0 + a] - grid[j0 + b]);
   }
-  const IncidentWeights weights = s.solver->incident_weights(k, sin_mu);
+  const IncidentWeights& weights = wave.weights;
   // Added mass and damping are interpolated separately (smooth in omega), then c = a - i b / w.
   double a[5] = {0, 0, 0, 0, 0}, b[5] = {0, 0, 0, 0, 0};
   for (int p = 0; p < 4; ++p) {
@@ -129,7 +143,7 @@ SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu
   // c24 = c42 by Green's theorem; the two computed values differ by discretisation error only, so
   // their mean is used for both (keeps the zero-speed matrices exactly symmetric).
   t.c24 = t.c42 = cd(0.5 * (a[3] + a[4]), -0.5 * (b[3] + b[4]) / w);
-  t.froude_krylov = s.solver->froude_krylov(k, sin_mu);
+  t.froude_krylov = wave.froude_krylov;
   return t;
 }
 

@@ -34,7 +34,7 @@ Matrix36cd kinematic_map_derivative() {
 }  // namespace
 
 StripForces strip_forces(const SectionDatabase& db, double omega, double speed, double heading,
-                         const StripOptions& o) {
+                         const StripOptions& o, const WaveCache* wave) {
   StripForces out;
   out.omega = omega;
   const double k = omega * omega / o.g;  // deep water
@@ -53,6 +53,12 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
   const cd iw(0.0, we);
   const Matrix36cd tp = kinematic_map_derivative();
 
+  WaveCache local;
+  if (!wave || wave->k != k || wave->sin_mu != sin_mu) {
+    local = db.wave_cache(k, sin_mu);
+    wave = &local;
+  }
+
   const int n = db.size();
   std::vector<double> xs(n);
   std::vector<Matrix6cd> k_integrand(n);
@@ -67,7 +73,7 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
     h_integrand[i].setZero();
     if (!db.wet(i)) continue;
     if (aft < 0) aft = i;
-    const SectionTerms t = db.terms(i, we, k, sin_mu);
+    const SectionTerms t = db.terms(i, we, wave->stations[i]);
     Matrix3cd c = Matrix3cd::Zero();
     c(0, 0) = t.c22;
     c(0, 2) = t.c24;
@@ -88,7 +94,7 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
     // Surge Froude-Krylov (strip/surge.hpp): i k cos(mu) rho g S E_x, conjugated with the wave,
     // and its moment about O in pitch (S_z).
     const cd surge_factor(0.0, (conjugate ? -1.0 : 1.0) * k * cos_mu * o.rho * o.g);
-    const SurgePressure sp = db.surge_pressure(i, k, sin_mu);
+    const SurgePressure& sp = wave->stations[i].surge;
     fk_integrand[i](0) = surge_factor * sp.area * ex;
     fk_integrand[i](4) += surge_factor * sp.moment * ex;
     h_integrand[i] = (tm + (u / iw) * tp).transpose() * h;

@@ -31,6 +31,18 @@ struct SectionTerms {
   std::array<std::complex<double>, 3> froude_krylov;  // f_j / E_x per unit wave amplitude
 };
 
+// What an incident wave (k, sin mu) needs from each station, independent of the frequency grid:
+// computed once per wave and shared by every speed (strip_forces' `wave` argument).
+struct StationWave {
+  IncidentWeights weights;
+  std::array<std::complex<double>, 3> froude_krylov{};
+  SurgePressure surge;
+};
+struct WaveCache {
+  double k = 0.0, sin_mu = 0.0;
+  std::vector<StationWave> stations;  // one per station (empty entries for dry ones)
+};
+
 class SectionDatabase {
  public:
   SectionDatabase(std::vector<StripStation> stations, DatabaseOptions options);
@@ -43,11 +55,12 @@ class SectionDatabase {
   const std::vector<double>& omega_grid() const { return options_.omega_grid; }
   // Interpolated terms at encounter frequency omega > 0 for the incident wave (k, sin mu).
   SectionTerms terms(int i, double omega, double k, double sin_mu) const;
+  SectionTerms terms(int i, double omega, const StationWave& wave) const;
+  WaveCache wave_cache(double k, double sin_mu) const;
   // Coefficients at a grid frequency (for output and tests).
   const SectionCoefficients& grid_coefficients(int i, int frequency) const;
-  // Surge (strip/surge.hpp): the sectional S and S_z, the displaced volume [m^3], the depth of
-  // its centroid below the waterline (z, negative) [m] and the spheroid surge added mass [kg].
-  SurgePressure surge_pressure(int i, double k, double sin_mu) const;
+  // Surge (strip/surge.hpp): the displaced volume [m^3], the depth of its centroid below the
+  // waterline (z, negative) [m] and the spheroid surge added mass [kg].
   double volume() const { return volume_; }
   double centroid_z() const { return centroid_z_; }
   double surge_added_mass() const { return surge_added_mass_; }

@@ -41,8 +41,10 @@ struct StripForces {
   Vector6cd froude_krylov = Vector6cd::Zero();
 };
 
-// Deep water; heading mu [rad] (pi = head seas), speed U [m/s].
+// Deep water; heading mu [rad] (pi = head seas), speed U [m/s]. `wave`, when it holds this
+// wave (k = omega^2/g and the sin mu used, which flips sign for negative omega_e), saves
+// recomputing the station data that do not depend on speed; otherwise it is built here.
 StripForces strip_forces(const SectionDatabase& db, double omega, double speed, double heading,
-                         const StripOptions& options);
+                         const StripOptions& options, const WaveCache* wave = nullptr);
 
 }  // namespace seakeep::strip
