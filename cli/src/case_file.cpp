@@ -129,7 +129,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
                      "TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root);
-  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "output"});
+  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "external", "output"});
   CaseFile c;
   c.path = path;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -312,6 +312,28 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
   if (const auto n = r.number(damping, "damping", "max_iterations")) c.iteration_max = to_count(*n, "damping.max_iterations", at("max_iterations"), 1);
   c.iteration_tolerance = r.number(damping, "damping", "tolerance").value_or(1e-3);
   core::check::in_range(c.iteration_tolerance, 1e-12, 0.5, "damping.tolerance", at("tolerance"));
+  const toml::table* external = r.table("external", false);
+  if (external) {
+    r.only(*external, "external", {"damping", "stiffness"});
+    for (const char* key : {"damping", "stiffness"}) {
+      const toml::node* node = external->get(key);
+      if (!node) continue;
+      const std::string field = std::string("external.") + key;
+      const toml::array* rows = node->as_array();
+      if (!rows || rows->size() != 6) throw InputError(r.where(node), field, "must be a 6 x 6 array of arrays (modes surge..yaw)");
+      auto& m = std::string(key) == "damping" ? c.external_damping : c.external_stiffness;
+      for (std::size_t i = 0; i < 6; ++i) {
+        const toml::array* row = (*rows)[i].as_array();
+        if (!row || row->size() != 6) throw InputError(r.where(&(*rows)[i]), field, "row " + std::to_string(i + 1) + " must hold 6 numbers");
+        for (std::size_t j = 0; j < 6; ++j) {
+          const auto v = (*row)[j].value<double>();
+          if (!v || (*row)[j].is_boolean()) throw InputError(r.where(&(*row)[j]), field, "entries must be numbers");
+          core::check::finite(*v, field, r.where(&(*row)[j]));
+          m[i][j] = *v;
+        }
+      }
+    }
+  }
   const toml::table* output = r.table("output", false);
   if (output) {
     r.only(*output, "output", {"formats", "points"});

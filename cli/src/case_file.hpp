@@ -59,6 +59,10 @@ struct CaseFile {
   int iteration_max = 30;
   double iteration_tolerance = 1e-3;   // relative change of the roll amplitude (and 1e-4 rad absolute)
 
+  // [external]: the user's linear damping and stiffness (moorings, dampers) about O, modes
+  // surge..yaw, SI (N/m, N s/m, N m/rad, ...)
+  std::array<std::array<double, 6>, 6> external_damping{}, external_stiffness{};
+
   // [output]
   std::vector<std::string> formats{"csv", "json"};
   // Points for local motions, hull axes: x from the file's origin, y to port, z above baseline [m].

@@ -85,18 +85,11 @@ void run_eval(const EvalArgs& a) {
               << " everywhere (largest error estimate " << core::check::number(worst) << ")\n";
 }
 
-void progress_bar(std::size_t done, std::size_t total) {
-  const int width = 40;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
-            << total << std::flush;
-  if (done == total) std::cerr << "\n";
-}
-
 void run_tabulate(const std::string& config, const std::string& output) {
   const ak::TableSpec spec = ak::read_table_config(config);
-  const bool tty = isatty(2) != 0;
-  const ak::KernelTable t = ak::generate_table(spec, tty ? progress_bar : std::function<void(std::size_t, std::size_t)>{});
+  const ak::KernelTable t = ak::generate_table(
+      spec, stderr_is_terminal() ? [](std::size_t done, std::size_t total) { progress_bar(done, total, "time slices"); }
+                                 : std::function<void(std::size_t, std::size_t)>{});
   ak::write_table(output, t);
   if (t.max_error() > spec.tol)
     std::cerr << "seakeep: warning: largest slice error estimate " << core::check::number(t.max_error())

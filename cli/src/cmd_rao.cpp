@@ -1,10 +1,9 @@
 // seakeep rao CASE.toml -o OUTDIR [--threads N]: RAO tables of a hull by STF strip theory.
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "rao_job.hpp"
 
 namespace seakeep::cli {
@@ -22,12 +21,11 @@ void register_rao(CLI::App& app, Action& action) {
   cmd->callback([&action, args] {
     action = [args] {
       const CaseFile c = read_case_file(args->case_file);
-      const bool tty = ::isatty(2);
-      auto progress = [tty](int done, int total) {
-        if (!tty) return;
-        std::fprintf(stderr, "\rseakeep rao: %d/%d conditions", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-      };
+      RaoProgress progress;
+      if (stderr_is_terminal())
+        progress = [](int done, int total, const char* phase) {
+          progress_bar(static_cast<std::size_t>(done), static_cast<std::size_t>(total), phase);
+        };
       const RaoOutputs outputs = run_rao_case(c, args->threads, progress);
       for (const auto& w : outputs.warnings) std::cerr << "seakeep: warning: " << w << "\n";
       write_outputs(outputs, args->output);

@@ -112,7 +112,7 @@ std::string json_number(double v) { return std::isfinite(v) ? csv_number(v) : "n
 
 }  // namespace
 
-RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void(int, int)>& progress) {
+RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progress) {
   using clock = std::chrono::steady_clock;
   RaoOutputs out;
   const hullgen::Hull hull = load_hull(c);
@@ -144,6 +144,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   dbo.frank.rho = c.rho;
   dbo.frank.g = c.g;
   dbo.threads = threads;
+  if (progress) dbo.progress = [&progress](int done, int total) { progress(done, total, "sections"); };
   // Geometric spacing: sectional coefficients change fastest at low frequency and approach their
   // high-frequency limits slowly; against a 256-point reference on the rao_bench case, 64 geometric
   // points interpolate the RAOs to 5.7e-4 of each curve's peak (64 uniform: 9.9e-4) and skip many
@@ -159,6 +160,11 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   system.mass = strip::mass_matrix({hydro.displacement, zg, c.kxx, c.kyy, c.kzz, 0.0});
   system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
   system.roll_damping_fraction = c.roll_damping_fraction;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      system.external_damping(i, j) = c.external_damping[i][j];
+      system.external_stiffness(i, j) = c.external_stiffness[i][j];
+    }
   const RollDampingModel roll(c, hull, position, hydro, x_g);
   strip::QuasiLinearCriteria criteria;
   criteria.relative.fill(c.iteration_tolerance);
@@ -217,6 +223,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
           }
           ++done;
         }
+        if (id == 0 && progress) progress(done, total, "conditions");
       }
     } catch (...) {
       errors[id] = std::current_exception();
@@ -229,7 +236,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   for (auto& t : pool) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
-  if (progress) progress(done.load(), total);
+  if (progress) progress(total, total, "conditions");
   for (const Condition& k : conditions) {
     const strip::StripForces& f = k.forces;
     const strip::MotionResponse& m = k.motion;

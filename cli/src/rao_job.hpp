@@ -18,8 +18,10 @@ struct RaoOutputs {
   double seconds_database = 0.0, seconds_solve = 0.0;
 };
 
-// progress(done, total) is called from the calling thread only.
-RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void(int, int)>& progress = {});
+// progress(done, total, phase) is called from the calling thread only; phase is "sections"
+// (stations of the sectional database) or "conditions" (speed, heading, frequency).
+using RaoProgress = std::function<void(int, int, const char*)>;
+RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progress = {});
 
 // Writes every file into `directory` (created if needed), each atomically.
 void write_outputs(const RaoOutputs& outputs, const std::string& directory);

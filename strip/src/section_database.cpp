@@ -59,13 +59,17 @@ SectionDatabase::SectionDatabase(std::vector<StripStation> stations, DatabaseOpt
   const unsigned threads = options_.threads > 0 ? static_cast<unsigned>(options_.threads)
                                                 : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
   std::vector<std::exception_ptr> errors(threads);
   auto work = [&](unsigned id) {
     try {
       for (std::size_t i; (i = next.fetch_add(1)) < data_.size();) {
-        if (!data_[i].solver) continue;
-        data_[i].solutions.reserve(grid.size());
-        for (double w : grid) data_[i].solutions.push_back(data_[i].solver->solve_with_potentials(w));
+        if (data_[i].solver) {
+          data_[i].solutions.reserve(grid.size());
+          for (double w : grid) data_[i].solutions.push_back(data_[i].solver->solve_with_potentials(w));
+        }
+        ++done;
+        if (id == 0 && options_.progress) options_.progress(done, static_cast<int>(data_.size()));
       }
     } catch (...) {
       errors[id] = std::current_exception();

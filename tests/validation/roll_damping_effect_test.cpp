@@ -13,6 +13,7 @@
 
 #include "rao_job.hpp"
 #include "seakeep/core/csv.hpp"
+#include "seakeep/core/error.hpp"
 
 namespace seakeep::cli {
 namespace {
@@ -107,6 +108,31 @@ TEST(RollDampingEffect, UserQuadraticDampingIsIteratedOnTheWaveAmplitude) {
   for (const auto& r : b.tables.at("roll_damping.csv")) rb = std::max(rb, std::stod(r[5]));
   EXPECT_GT(rb, ra);
   EXPECT_LT(rb, 1.9 * ra);
+}
+
+TEST(ExternalMatrices, ExternalRollDampingEqualsTheUsersLinearCoefficient) {
+  // [external] damping B44 = D and [damping] roll_linear = D enter the same equation.
+  std::string text = example_text();
+  const std::string damping = text.substr(text.find("[damping]"), text.find("[output]") - text.find("[damping]"));
+  std::string linear = text, external = text;
+  linear.replace(linear.find(damping), damping.size(), "[damping]\nroll_linear = 2.0e7\n\n");
+  external.replace(external.find(damping), damping.size(),
+                   "[external]\ndamping = [[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,0,2.0e7,0,0],[0,0,0,0,0,0],"
+                   "[0,0,0,0,0,0]]\n\n");
+  const Tables a = run(linear), b = run(external);
+  const auto& ra = a.tables.at("rao.csv");
+  const auto& rb = b.tables.at("rao.csv");
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t i = 0; i < ra.size(); ++i) EXPECT_NEAR(std::stod(ra[i][5]), std::stod(rb[i][5]), 1e-9 * (1.0 + std::stod(ra[i][5])));
+  // A 6 x 5 matrix is refused with the key named.
+  std::string bad = text;
+  bad.replace(bad.find(damping), damping.size(), "[external]\nstiffness = [[0,0,0,0,0,0]]\n\n");
+  try {
+    run_rao_case(parse_case_text(bad, "bad.toml"), 1);
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("external.stiffness"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

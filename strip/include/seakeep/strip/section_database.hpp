@@ -6,6 +6,7 @@
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <vector>
 
 #include "seakeep/strip/frank.hpp"
@@ -22,6 +23,8 @@ struct DatabaseOptions {
   FrankOptions frank;                    // roll axis: keep 0 (roll about O in the waterline)
   std::vector<double> omega_grid;        // increasing encounter frequencies [rad/s], >= 4 values
   int threads = 0;                       // 0: hardware concurrency
+  // progress(stations done, stations): called from the constructing thread only.
+  std::function<void(int, int)> progress;
 };
 
 // Sectional quantities at one station and frequency (section axes, per unit length).
