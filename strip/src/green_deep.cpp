@@ -98,6 +98,17 @@ RankineInfluence rankine_influence(const SourceLayout& layout) {
       }
     }
   }
+  // Source nodes in wave_influence's order: hull nodes, then lid nodes.
+  std::vector<cd> nodes(hull.nodes.begin(), hull.nodes.end());
+  if (layout.lid) nodes.insert(nodes.end(), layout.lid->nodes.begin(), layout.lid->nodes.end());
+  const int nn = static_cast<int>(nodes.size());
+  out.log_image.resize(nh, nn);
+  out.log_mirror.resize(nh, nn);
+  for (int f = 0; f < nh; ++f)
+    for (int k = 0; k < nn; ++k) {
+      out.log_image(f, k) = std::log(kI * (hull.midpoints[f] - std::conj(nodes[k])));
+      out.log_mirror(f, k) = std::log(kI * (hull.midpoints[f] + nodes[k]));
+    }
   return out;
 }
 
@@ -140,6 +151,7 @@ void wave_influence(const SourceLayout& layout, const RankineInfluence& rankine,
 
   std::vector<cd> p(nn), pt(nn), pm(nn), ptm(nn);
   const cd inv_i_nu = 1.0 / (kI * nu);
+  const double log_nu = std::log(nu);
   for (int f = 0; f < nf; ++f) {
     const bool on_hull = f < nh;
     const cd z = on_hull ? hull.midpoints[f] : layout.lid->midpoints[f - nh];
@@ -150,8 +162,8 @@ void wave_influence(const SourceLayout& layout, const RankineInfluence& rankine,
       p[k] = core::wave_term_p(u);
       pm[k] = core::wave_term_p(um);
       if (on_hull) {  // antiderivative P~ = P + ln(-u), analytic for Re u <= 0
-        pt[k] = p[k] + std::log(-u);
-        ptm[k] = pm[k] + std::log(-um);
+        pt[k] = p[k] + (log_nu + rankine.log_image(f, k));
+        ptm[k] = pm[k] + (log_nu + rankine.log_mirror(f, k));
       }
     }
     for (int j = 0; j < nf; ++j) {

@@ -32,6 +32,9 @@ struct SourceLayout {
 struct RankineInfluence {
   Eigen::MatrixXd normal[2];     // [parity], rows: all field points, cols: all sources
   Eigen::MatrixXd potential[2];  // [parity], rows: hull midpoints, cols: all sources
+  // Geometric parts of the wave term's antiderivative, ln(-u) = ln(nu) + ln(i (z - conj zeta)) and
+  // the same for the mirrored node -conj(zeta): rows hull midpoints, cols all source nodes.
+  Eigen::MatrixXcd log_image, log_mirror;
 };
 RankineInfluence rankine_influence(const SourceLayout& layout);
 
