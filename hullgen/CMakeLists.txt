@@ -1,3 +1,5 @@
+# CGAL (header-only) is a private dependency: only src/mesh_cgal.cpp includes it.
+find_package(CGAL REQUIRED)
 seakeep_part(hullgen
   SOURCES
   src/hull.cpp
@@ -5,4 +7,13 @@ seakeep_part(hullgen
   src/offsets_io.cpp
   src/parametric.cpp
   src/sections.cpp
-  PUBLIC_LIBS seakeep::core)
+  src/mesh_cgal.cpp
+  src/mesh_check.cpp
+  src/mesh_hydrostatics.cpp
+  src/mesh_slice.cpp
+  src/mesh_loft.cpp
+  src/mesh_export.cpp
+  PUBLIC_LIBS seakeep::core
+  PRIVATE_LIBS CGAL::CGAL)
+# Boost.Graph inside CGAL's slicer trips GCC's -Wmaybe-uninitialized (a false positive in Boost).
+set_source_files_properties(src/mesh_cgal.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -67,3 +67,8 @@ seakeep_test(kernel_cli_tests
   SOURCES regression/kernel_cli_test.cpp
   LIBS seakeep::acv_kernel)
 add_dependencies(kernel_cli_tests seakeep)
+
+# hullgen meshes (issue 3, mesh half): STL/OBJ/OFF reading and checks, slicing, mesh hydrostatics, export
+seakeep_test(hullgen_mesh_tests
+  SOURCES unit/hullgen/mesh_test.cpp
+  LIBS seakeep::hullgen)
