@@ -6,6 +6,7 @@ add_library(seakeep_cli_lib STATIC
   src/case_file.cpp
   src/rao_job.cpp
   src/hull_to_strip.cpp
+  src/hull_source.cpp
   src/output.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
 target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -72,3 +72,7 @@ add_dependencies(kernel_cli_tests seakeep)
 seakeep_test(hullgen_mesh_tests
   SOURCES unit/hullgen/mesh_test.cpp
   LIBS seakeep::hullgen)
+seakeep_test(hull_mesh_cli_tests
+  SOURCES regression/hull_mesh_cli_test.cpp
+  LIBS seakeep::core)
+add_dependencies(hull_mesh_cli_tests seakeep)

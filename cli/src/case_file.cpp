@@ -136,13 +136,22 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
 
   // [hull]
   const toml::table* hull = r.table("hull", true);
-  r.only(*hull, "hull", {"offsets", "units", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
+  r.only(*hull, "hull", {"offsets", "mesh", "up", "units", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
   const auto offsets = r.text(hull, "hull", "offsets");
   const auto generator = r.text(hull, "hull", "generator");
-  if (offsets.has_value() == generator.has_value())
-    throw InputError(r.where(hull), "hull", "give exactly one of hull.offsets and hull.generator");
-  if (offsets) {
-    c.offsets = (folder / *offsets).string();
+  const auto mesh = r.text(hull, "hull", "mesh");
+  if (offsets.has_value() + generator.has_value() + mesh.has_value() != 1)
+    throw InputError(r.where(hull), "hull", "give exactly one of hull.offsets, hull.mesh and hull.generator");
+  if (mesh) {
+    c.mesh = (folder / *mesh).string();
+    c.mesh_up = r.text(hull, "hull", "up").value_or("auto");
+    if (c.mesh_up != "auto" && c.mesh_up != "z" && c.mesh_up != "y")
+      throw InputError(r.where(r.node(hull, "up")), "hull.up", "'" + c.mesh_up + "' is not auto, z or y");
+  } else if (r.node(hull, "up")) {
+    throw InputError(r.where(r.node(hull, "up")), "hull.up", "applies to a mesh only");
+  }
+  if (offsets || mesh) {
+    if (offsets) c.offsets = (folder / *offsets).string();
     c.unit_scale = hullgen::length_unit_scale(r.text(hull, "hull", "units").value_or("m"));
     for (const char* k : {"length", "beam", "draft", "depth", "a2", "alpha"})
       if (r.node(hull, k)) throw InputError(r.where(r.node(hull, k)), std::string("hull.") + k, "applies to a generator only");

@@ -16,6 +16,8 @@ struct CaseFile {
 
   // [hull]
   std::string offsets;      // long CSV x,z,y (resolved path), or empty
+  std::string mesh;         // hull mesh STL/OBJ/OFF (resolved path), or empty
+  std::string mesh_up = "auto";  // auto, z or y (a Y-up export)
   std::string generator;    // "wigley" | "barge" | empty
   hullgen::WigleyParameters wigley;
   hullgen::BargeParameters barge;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "hull_source.hpp"
 #include "hull_to_strip.hpp"
 #include "output.hpp"
 #include "seakeep/core/atomic_file.hpp"
@@ -26,6 +27,10 @@ namespace {
 const char* kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 hullgen::Hull load_hull(const CaseFile& c) {
+  if (!c.mesh.empty()) {
+    const MeshSource source{c.unit_scale, c.mesh_up, c.stations > 0 ? c.stations : 101};
+    return mesh_hull(read_hull_mesh(c.mesh, source), source);
+  }
   if (!c.offsets.empty()) {
     hullgen::Hull hull = hullgen::read_long_csv(c.offsets, c.unit_scale);
     return c.stations > 0 ? hullgen::resample_stations(hull, c.stations) : hull;
