@@ -27,3 +27,8 @@ seakeep_target_options(waves_synthesis_bench)
 add_executable(acv_kernel_bench acv_kernel_bench.cpp)
 target_link_libraries(acv_kernel_bench PRIVATE seakeep::acv_kernel benchmark::benchmark benchmark::benchmark_main)
 seakeep_target_options(acv_kernel_bench)
+
+# hullgen meshes (issue 3): slicing and hydrostatics of a 100k-triangle mesh
+add_executable(hull_mesh_bench hull_mesh_bench.cpp)
+target_link_libraries(hull_mesh_bench PRIVATE seakeep::hullgen benchmark::benchmark benchmark::benchmark_main)
+seakeep_target_options(hull_mesh_bench)

@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <unordered_map>
@@ -52,6 +54,79 @@ Box bounding_box(const TriangleMesh& m) {
       b.hi[k] = std::max(b.hi[k], p[k]);
     }
   return b;
+}
+
+// ASCII OFF checked line by line before CGAL's reader sees it (that reader reserves what the
+// header announces and converts negative or fractional indices unchecked): header keyword
+// OFF, counts "nv nf [ne]" the file can hold (a vertex takes at least 6 bytes, a face
+// 8), nv vertex lines of 3 finite numbers, nf faces "n i1 .. in" with n >= 3
+// and 0 <= i < nv.
+void check_off_text(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string raw;
+  long line_no = 0;
+  std::vector<std::string> tokens;
+  auto next_line = [&]() -> bool {  // the next line holding anything but a comment
+    while (std::getline(in, raw)) {
+      ++line_no;
+      const auto hash = raw.find('#');
+      std::istringstream words(raw.substr(0, hash));
+      tokens.clear();
+      for (std::string w; words >> w;) tokens.push_back(w);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  };
+  auto where = [&] { return core::file_line(source, line_no); };
+  auto integer = [&](const std::string& t, const char* field) {
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != t.size() || v < 0) throw InputError(where(), field, "'" + t + "' is not a non-negative integer");
+    return v;
+  };
+  if (!next_line()) throw InputError(source, "", "empty OFF file");
+  if (tokens[0] != "OFF")  // the variants (colours, normals, texture, binary) carry more per line
+    throw InputError(where(), "header", "'" + tokens[0] + "' is not the plain ASCII OFF keyword 'OFF' (variants such as COFF, NOFF, STOFF and binary OFF are not supported)");
+  std::vector<std::string> counts(tokens.begin() + 1, tokens.end());
+  if (counts.empty()) {
+    if (!next_line()) throw InputError(where(), "header", "no vertex and face counts");
+    counts = tokens;
+  }
+  if (counts.size() < 2) throw InputError(where(), "header", "needs the vertex and face counts");
+  const long long nv = integer(counts[0], "vertices"), nf = integer(counts[1], "faces");
+  if (static_cast<double>(nv) * 6.0 + static_cast<double>(nf) * 8.0 > static_cast<double>(text.size()))
+    throw InputError(where(), "header",
+                     "announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                         " faces, more than the file's " + std::to_string(text.size()) + " bytes can hold");
+  for (long long i = 0; i < nv; ++i) {
+    if (!next_line()) throw InputError(where(), "vertex", "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (tokens.size() < 3) throw InputError(where(), "vertex", "needs x y z");
+    for (int k = 0; k < 3; ++k) {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(tokens[k], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != tokens[k].size() || !std::isfinite(v))
+        throw InputError(where(), std::string(1, "xyz"[k]), "'" + tokens[k] + "' is not a finite number");
+    }
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!next_line()) throw InputError(where(), "face", "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const long long n = integer(tokens[0], "face");
+    if (n < 3 || static_cast<long long>(tokens.size()) < n + 1)
+      throw InputError(where(), "face", "needs n >= 3 followed by n vertex indices");
+    for (long long k = 1; k <= n; ++k)
+      if (integer(tokens[k], "face") >= nv)
+        throw InputError(where(), "face", "vertex index " + tokens[k] + " beyond the " + std::to_string(nv) + " vertices");
+  }
 }
 
 }  // namespace
@@ -180,8 +255,11 @@ void check_mesh(TriangleMesh& mesh, UpAxis up, MeshReport& report) {
 TriangleMesh parse_mesh(std::istream& in, MeshFormat format, const std::string& source, const MeshReadOptions& options,
                         MeshReport* report) {
   core::check::positive(options.unit_scale, "units");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (format == MeshFormat::off) check_off_text(text, source);
+  std::istringstream buffered(text);
   detail::PolygonSoup soup;
-  if (!detail::read_soup(in, format, soup))
+  if (!detail::read_soup(buffered, format, soup))
     throw InputError(source, "", std::string("not a readable ") + format_name(format) + " file (the CGAL reader refused it)");
   if (soup.polygons.empty()) throw InputError(source, "", std::string("no faces in this ") + format_name(format) + " file");
   TriangleMesh mesh;

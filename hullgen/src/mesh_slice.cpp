@@ -95,6 +95,12 @@ std::vector<OffsetPoint> port_half(const detail::Polyline& line, bool closed, do
     while (chain.size() > 1 && chain.front().centre && chain[1].centre) chain.erase(chain.begin());
   }
   if (chain.front().z > chain.back().z) std::reverse(chain.begin(), chain.end());
+  // Points within tol of the centreplane (at a stem, nearly all) may hide the keel or the deck
+  // from the chain: the station spans the loop's full height.
+  double zlo = chain.front().z, zhi = chain.back().z;
+  for (const P& p : clip) zlo = std::min(zlo, p.z), zhi = std::max(zhi, p.z);
+  if (chain.front().z > zlo + tol) chain.insert(chain.begin(), {0.0, zlo, true});
+  if (chain.back().z < zhi - tol) chain.push_back({0.0, zhi, true});
   // Drop the deck's inward run at the top (keep the deck edge).
   const double top = chain.back().z;
   while (chain.size() > 2 && chain[chain.size() - 2].z >= top - tol) chain.pop_back();

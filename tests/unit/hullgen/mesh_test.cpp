@@ -326,10 +326,18 @@ TEST(HullMesh, MalformedFilesAreRefusedNamingTheFile) {
       read_mesh(file, {});
       ADD_FAILURE() << name << " accepted";
     } catch (const core::InputError& e) {
-      EXPECT_EQ(e.where(), file) << name << ": " << e.what();
+      EXPECT_EQ(e.where().rfind(file, 0), 0u) << name << ": " << e.what();  // the file, with its line for OFF
     }
   }
   EXPECT_THROW(read_mesh((scratch() / "hull.ply").string(), {}), core::InputError);
+  // OFF is checked line by line: the bad index is named with its line.
+  try {
+    read_mesh(write("index2.off", "OFF\n# comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), {});
+    ADD_FAILURE();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where(), (scratch() / "index2.off").string() + ":7");
+    EXPECT_EQ(e.field(), "face");
+  }
 }
 
 TEST(HullMesh, ExportsCarryTheWettedBody) {
