@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
+#include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/hullgen/hydrostatics.hpp"
 #include "seakeep/hullgen/mesh.hpp"
@@ -103,7 +105,7 @@ TEST(HullMesh, StlRoundTripMatchesTheFormulaWithinTheChordError) {
       // derivatives by central differences; dz the largest point spacing (cosine spacing).
       double dz = 0.0;  // largest step of the cosine-spaced points z_j = T (1 - cos(pi j / n)) / 2
       for (int j = 0; j < p.points; ++j)
-        dz = std::max(dz, 0.5 * p.draft * (std::cos(M_PI * j / p.points) - std::cos(M_PI * (j + 1) / p.points)));
+        dz = std::max(dz, 0.5 * p.draft * (std::cos(core::kPi * j / p.points) - std::cos(core::kPi * (j + 1) / p.points)));
       double mxx = 0, mxz = 0, mzz = 0;
       const double h = 1e-4;
       for (int a = 1; a < 200; ++a)
@@ -141,7 +143,7 @@ TEST(HullMesh, HydrostaticsFromMeshAndOffsetsAgreeWithin0p1Percent) {
   opt.stations = 101;
   const Hull sliced = slice_mesh(mesh, opt);
   for (const double trim_deg : {0.0, 0.5}) {
-    const FloatingPosition pos{p.draft, trim_deg * M_PI / 180.0, 0.0};
+    const FloatingPosition pos{p.draft, trim_deg * core::kPi / 180.0, 0.0};
     const Hydrostatics ref = compute_hydrostatics(offsets, pos, 1025.0, 0.0);
     const Hydrostatics fromslices = compute_hydrostatics(sliced, pos, 1025.0, 0.0);
     const MeshHydrostatics direct = mesh_hydrostatics(mesh, pos, 1025.0);
