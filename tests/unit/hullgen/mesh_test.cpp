@@ -4,6 +4,7 @@
 // flipped, inconsistent, Y-up, asymmetric and multi-loop meshes and malformed files are detected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -124,6 +125,26 @@ TEST(HullMesh, StlRoundTripMatchesTheFormulaWithinTheChordError) {
         for (const OffsetPoint& q : s.points)
           if (q.z <= p.draft) worst = std::max(worst, std::abs(q.y - p.half_breadth(s.x, q.z)));
       EXPECT_LE(worst, chord + float_rounding) << "alpha " << alpha << " binary " << binary;
+      // Tighter, exact up to the file's rounding (10 digits ASCII, float32 binary): each cut point lies on the mesh's own triangle, the linear interpolant of
+      // the node offsets (the quad (i,j) (i,j+1) (i+1,j+1) (i+1,j) split along (i,j)-(i+1,j+1)).
+      auto node_y = [&](int i, int j) { return j == 0 ? 0.0 : p.half_breadth(-0.5 * p.length + i * dx, 0.5 * p.draft * (1.0 - std::cos(core::kPi * j / p.points))); };
+      double off_plane = 0.0;
+      for (const Station& s : hull.stations) {
+        const int i = static_cast<int>(std::floor((s.x + 0.5 * p.length) / dx));
+        const double u = (s.x + 0.5 * p.length) / dx - i;
+        for (const OffsetPoint& q : s.points) {
+          if (q.z >= p.draft) continue;
+          const double c = 1.0 - 2.0 * q.z / p.draft;  // z = T (1 - cos(pi j / n)) / 2
+          int j = std::min(p.points - 1, static_cast<int>(std::floor(std::acos(std::clamp(c, -1.0, 1.0)) * p.points / core::kPi)));
+          const double z0 = 0.5 * p.draft * (1.0 - std::cos(core::kPi * j / p.points));
+          const double z1 = 0.5 * p.draft * (1.0 - std::cos(core::kPi * (j + 1) / p.points));
+          const double v = (q.z - z0) / (z1 - z0);
+          const double ya = node_y(i, j), yb = node_y(i, j + 1), yc = node_y(i + 1, j + 1), yd = node_y(i + 1, j);
+          const double y = v >= u ? ya + (yc - yb) * u + (yb - ya) * v : ya + (yd - ya) * u + (yc - yd) * v;
+          off_plane = std::max(off_plane, std::abs(q.y - y));
+        }
+      }
+      EXPECT_LE(off_plane, binary ? 1e-7 : 1e-9) << "alpha " << alpha << " binary " << binary;
       EXPECT_GT(worst, 0.01 * chord);  // the bound is not vacuous: the mesh does deviate
       // Every station runs keel (centreline, z = 0) to deck.
       for (const Station& s : hull.stations) {
