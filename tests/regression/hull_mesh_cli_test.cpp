@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -35,6 +37,26 @@ TEST(HullMeshCli, StlInfoAgreesWithTheOffsets) {
   }
   for (const char* key : {"lcb", "lcf"}) EXPECT_NEAR(field(stl.out, key), field(csv.out, key), 1e-3 * 3.0) << key;
   EXPECT_NEAR(field(stl.out, "direct_volume"), field(csv.out, "volume"), 1e-3 * field(csv.out, "volume"));
+}
+
+TEST(HullMeshCli, SectionsOfAMesh) {
+  ASSERT_EQ(run("hull generate wigley --stations 81 -o " + path("s.stl")).status, 0);
+  const auto r = run("hull sections " + path("s.stl") + " --draft 0.1875 --stations 11");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::set<std::string> stations;
+  int points = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+    const auto c1 = line.find(','), c2 = line.rfind(',');
+    stations.insert(line.substr(0, c1));
+    EXPECT_GE(std::stod(line.substr(c1 + 1, c2 - c1 - 1)), 0.0) << line;  // y half-breadth
+    EXPECT_LE(std::stod(line.substr(c2 + 1)), 0.0) << line;              // z below the waterline
+    ++points;
+  }
+  EXPECT_EQ(stations.size(), 11u);
+  EXPECT_GT(points, 11 * 10);
 }
 
 TEST(HullMeshCli, UnitsAndPanelExports) {

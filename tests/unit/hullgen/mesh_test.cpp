@@ -125,8 +125,9 @@ TEST(HullMesh, StlRoundTripMatchesTheFormulaWithinTheChordError) {
         for (const OffsetPoint& q : s.points)
           if (q.z <= p.draft) worst = std::max(worst, std::abs(q.y - p.half_breadth(s.x, q.z)));
       EXPECT_LE(worst, chord + float_rounding) << "alpha " << alpha << " binary " << binary;
-      // Tighter, exact up to the file's rounding (10 digits ASCII, float32 binary): each cut point lies on the mesh's own triangle, the linear interpolant of
-      // the node offsets (the quad (i,j) (i,j+1) (i+1,j+1) (i+1,j) split along (i,j)-(i+1,j+1)).
+      // Tighter, exact to the file's rounding (10 digits ASCII, float32 binary): each cut point
+      // lies on the mesh's own triangle, the linear interpolant of the node offsets (the quad
+      // (i,j) (i,j+1) (i+1,j+1) (i+1,j) split along (i,j)-(i+1,j+1)).
       auto node_y = [&](int i, int j) { return j == 0 ? 0.0 : p.half_breadth(-0.5 * p.length + i * dx, 0.5 * p.draft * (1.0 - std::cos(core::kPi * j / p.points))); };
       double off_plane = 0.0;
       for (const Station& s : hull.stations) {
