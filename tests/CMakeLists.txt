@@ -32,7 +32,7 @@ seakeep_test(cli_tests
 add_dependencies(cli_tests seakeep)
 
 seakeep_test(hullgen_tests
-  SOURCES unit/hullgen/hydrostatics_test.cpp
+  SOURCES unit/hullgen/hydrostatics_test.cpp unit/hullgen/fairing_test.cpp
   LIBS seakeep::hullgen)
 
 seakeep_test(strip_theory_tests

@@ -22,6 +22,8 @@ void check_hull(const Hull& hull, const std::string& source, const std::vector<s
   auto where = [&](std::size_t i, std::size_t j) {
     return core::file_line(source, lines.empty() ? 0 : lines[i][j]);
   };
+  if (!std::isfinite(hull.demihull_separation) || hull.demihull_separation < 0.0)
+    throw InputError(source, "separation", "value " + number(hull.demihull_separation) + " must be >= 0");
   if (hull.stations.size() < 2)
     throw InputError(source, "x", "a hull needs at least 2 stations, got " + std::to_string(hull.stations.size()));
   for (std::size_t i = 0; i < hull.stations.size(); ++i) {
@@ -45,6 +47,13 @@ void check_hull(const Hull& hull, const std::string& source, const std::vector<s
                              ": points must run from keel to deck");
     }
   }
+  double widest = 0.0;
+  for (const Station& s : hull.stations)
+    for (const OffsetPoint& p : s.points) widest = std::max(widest, p.y);
+  if (hull.demihull_separation > 0.0 && hull.demihull_separation < 2.0 * widest)
+    throw InputError(source, "separation",
+                     "value " + number(hull.demihull_separation) + " m is less than the demihull's beam " +
+                         number(2.0 * widest) + " m: the demihulls would overlap");
 }
 
 }  // namespace seakeep::hullgen

@@ -51,6 +51,16 @@ Hydrostatics compute_hydrostatics(const Hull& hull, const FloatingPosition& posi
   h.lcf = integral(s.bx) / h.waterplane_area;
   h.it = integral(s.b3);
   h.il = integral(s.bx2) - h.lcf * h.lcf * h.waterplane_area;
+  if (hull.demihull_separation > 0.0) {
+    // Two identical demihulls at y = +-s/2: volumes and areas double, centroids stay (x, z);
+    // I_T gains the parallel-axis term 2 Awp_demi (s/2)^2 (Biran, Ship Hydrostatics and Stability, ch. 2).
+    const double half = 0.5 * hull.demihull_separation;
+    h.it = 2.0 * (h.it + h.waterplane_area * half * half);
+    h.il *= 2.0;
+    h.volume *= 2.0;
+    h.waterplane_area *= 2.0;
+    h.displacement = rho * h.volume;
+  }
   h.bmt = h.it / h.volume;
   h.bml = h.il / h.volume;
   h.kg = kg;
@@ -83,10 +93,11 @@ Eigen::Matrix<double, 6, 6> restoring_matrix(const Hull& hull, const FloatingPos
   const double zo = position.waterline_z(x_o);
   const double zb = h.kb - zo, zg = kg - zo;
   Eigen::Matrix<double, 6, 6> c = Eigen::Matrix<double, 6, 6>::Zero();
+  const double hulls = hull.demihull_separation > 0.0 ? 2.0 : 1.0;  // h already counts both demihulls
   c(2, 2) = rho * g * h.waterplane_area;
-  c(2, 4) = c(4, 2) = -rho * g * core::integrate_samples(s.x, bx);
+  c(2, 4) = c(4, 2) = -rho * g * hulls * core::integrate_samples(s.x, bx);
   c(3, 3) = rho * g * (h.it + h.volume * (zb - zg));
-  c(4, 4) = rho * g * (core::integrate_samples(s.x, bx2) + h.volume * (zb - zg));
+  c(4, 4) = rho * g * (hulls * core::integrate_samples(s.x, bx2) + h.volume * (zb - zg));
   return c;
 }
 

@@ -11,6 +11,7 @@ namespace seakeep::hullgen {
 struct OffsetPoint {
   double y = 0.0;  // half-breadth [m]
   double z = 0.0;  // height above the baseline [m]
+  bool chine = false;  // a knuckle of the section (native offsets format); kept by readers and writers
 };
 
 struct Station {
@@ -21,6 +22,10 @@ struct Station {
 struct Hull {
   std::string name;
   std::vector<Station> stations;  // strictly increasing x
+  // 0 for a monohull. > 0: the stations describe one demihull of a catamaran / SES pair, two
+  // identical demihulls (each symmetric about its own centreplane) whose centreplanes lie at
+  // y = +-separation/2. Hydrostatics count both; sections and strip theory see one demihull.
+  double demihull_separation = 0.0;  // [m]
 
   double x_aft() const { return stations.front().x; }
   double x_fore() const { return stations.back().x; }

@@ -23,7 +23,7 @@ struct Hydrostatics {
   double kg = 0.0;               // given centre of gravity above the baseline [m] (NaN if not given)
   double gmt = 0.0, gml = 0.0;   // metacentric heights (NaN without kg)
   double length_waterline = 0.0; // between the dry stations bracketing the immersed ones [m]
-  double max_beam = 0.0;         // largest waterline beam [m]
+  double max_beam = 0.0;         // largest waterline beam [m] (of one demihull for a pair)
   double draft = 0.0, trim = 0.0;
 };
 
