@@ -6,6 +6,7 @@ add_library(seakeep_cli_lib STATIC
   src/case_file.cpp
   src/rao_job.cpp
   src/hull_to_strip.cpp
+  src/lewis_hull.cpp
   src/output.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
 target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -15,6 +16,8 @@ seakeep_target_options(seakeep_cli_lib)
 add_executable(seakeep
   src/main.cpp
   src/cmd_hull.cpp
+  src/cmd_hull_fair.cpp
+  src/hull_input.cpp
   src/cmd_rao.cpp
   src/cmd_section2d.cpp
   src/cmd_waves.cpp

@@ -12,6 +12,7 @@ seakeep_part(hullgen
   src/bspline_basis.cpp
   src/fairing.cpp
   src/sparse_cholesky.cpp
+  src/demihull_pair.cpp
   PUBLIC_LIBS seakeep::core)
 # Fairing's sparse Cholesky: SuiteSparse CHOLMOD, PRIVATE (its headers only in src/sparse_cholesky.cpp).
 find_package(SuiteSparse REQUIRED)

@@ -32,8 +32,11 @@ seakeep_test(cli_tests
 add_dependencies(cli_tests seakeep)
 
 seakeep_test(hullgen_tests
-  SOURCES unit/hullgen/hydrostatics_test.cpp unit/hullgen/fairing_test.cpp
+  SOURCES unit/hullgen/hydrostatics_test.cpp unit/hullgen/fairing_test.cpp unit/hullgen/offsets_formats_test.cpp
   LIBS seakeep::hullgen)
+seakeep_test(lewis_hull_tests
+  SOURCES unit/hullgen/lewis_hull_test.cpp
+  LIBS seakeep::cli_lib)
 
 seakeep_test(strip_theory_tests
   SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp

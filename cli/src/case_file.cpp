@@ -12,6 +12,7 @@
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/validate.hpp"
+#include "seakeep/hullgen/offsets_file.hpp"
 #include "seakeep/hullgen/offsets_io.hpp"
 
 namespace seakeep::cli {
@@ -136,17 +137,23 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
 
   // [hull]
   const toml::table* hull = r.table("hull", true);
-  r.only(*hull, "hull", {"offsets", "units", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
+  r.only(*hull, "hull", {"offsets", "units", "format", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
   const auto offsets = r.text(hull, "hull", "offsets");
   const auto generator = r.text(hull, "hull", "generator");
   if (offsets.has_value() == generator.has_value())
     throw InputError(r.where(hull), "hull", "give exactly one of hull.offsets and hull.generator");
   if (offsets) {
     c.offsets = (folder / *offsets).string();
+    c.units_given = r.node(hull, "units") != nullptr;
     c.unit_scale = hullgen::length_unit_scale(r.text(hull, "hull", "units").value_or("m"));
+    if (const auto f = r.text(hull, "hull", "format")) {
+      hullgen::offsets_format(*f, r.where(r.node(hull, "format")));
+      c.offsets_format = *f;
+    }
     for (const char* k : {"length", "beam", "draft", "depth", "a2", "alpha"})
       if (r.node(hull, k)) throw InputError(r.where(r.node(hull, k)), std::string("hull.") + k, "applies to a generator only");
   } else {
+    if (r.node(hull, "format")) throw InputError(r.where(r.node(hull, "format")), "hull.format", "applies to hull.offsets only");
     c.generator = *generator;
     if (c.generator == "wigley") {
       c.wigley.length = r.number(hull, "hull", "length").value_or(c.wigley.length);

@@ -15,11 +15,13 @@ struct CaseFile {
   std::string path;  // the case file itself; relative paths inside it are relative to its folder
 
   // [hull]
-  std::string offsets;      // long CSV x,z,y (resolved path), or empty
+  std::string offsets;      // offsets file (resolved path; docs/hull_formats.md), or empty
   std::string generator;    // "wigley" | "barge" | empty
   hullgen::WigleyParameters wigley;
   hullgen::BargeParameters barge;
   double unit_scale = 1.0;  // metres per offsets-file unit
+  bool units_given = false;  // hull.units present (a native file may state its own units)
+  std::string offsets_format = "auto";  // hull.format: auto, csv, offsets, pdstrip
   int stations = 0;         // 0: the hull's own stations
 
   // [loading]

@@ -4,16 +4,21 @@
 // origin, z up from the waterline) for long-CSV offsets (z up from the baseline, y half-breadth).
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
 
 #include "commands.hpp"
+#include "hull_input.hpp"
+#include "lewis_hull.hpp"
 #include "output.hpp"
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/validate.hpp"
+#include "seakeep/hullgen/demihull_pair.hpp"
 #include "seakeep/hullgen/hydrostatics.hpp"
+#include "seakeep/hullgen/offsets_file.hpp"
 #include "seakeep/hullgen/offsets_io.hpp"
 #include "seakeep/hullgen/parametric.hpp"
 #include "seakeep/hullgen/sections.hpp"
@@ -23,14 +28,6 @@ namespace seakeep::cli {
 namespace {
 
 std::string json_value(double v) { return std::isfinite(v) ? csv_number(v) : "null"; }
-
-hullgen::Hull read_hull(const std::string& path, const std::string& units) {
-  const auto dot = path.rfind('.');
-  const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  if (ext != "csv")
-    throw core::InputError(path, "", "unsupported hull file type '." + ext + "' (long CSV x,z,y; meshes are not supported yet)");
-  return hullgen::read_long_csv(path, hullgen::length_unit_scale(units));
-}
 
 }  // namespace
 
@@ -42,12 +39,15 @@ void register_hull(CLI::App& app, Action& action) {
     std::string kind, output;
     hullgen::WigleyParameters wigley;
     hullgen::BargeParameters barge;
-    double length = 0, beam = 0, draft = 0, depth = 0;
-    int stations = 41;
+    double length = 0, beam = 0, draft = 0, depth = 0, separation = 0;
+    int stations = 41, points = 41;
+    std::string curves;
   };
   auto g = std::make_shared<Generate>();
-  CLI::App* gen = hull->add_subcommand("generate", "Write the offsets (long CSV x,z,y) of a parametric hull");
-  gen->add_option("kind", g->kind, "wigley or barge")->required()->check(CLI::IsMember({"wigley", "barge"}));
+  CLI::App* gen = hull->add_subcommand("generate", "Write the offsets of a parametric hull (.csv long CSV, .offsets native)");
+  gen->add_option("kind", g->kind, "wigley, barge, lewis or catamaran")
+      ->required()
+      ->check(CLI::IsMember({"wigley", "barge", "lewis", "catamaran"}));
   gen->add_option("--length", g->length, "Length [m]");
   gen->add_option("--beam", g->beam, "Beam [m]");
   gen->add_option("--draft", g->draft, "Design draft [m] (wigley)");
@@ -55,53 +55,71 @@ void register_hull(CLI::App& app, Action& action) {
   gen->add_option("--a2", g->wigley.a2, "Wigley a2 (default 0.2)");
   gen->add_option("--alpha", g->wigley.alpha, "Wigley alpha (default 0)");
   gen->add_option("--stations", g->stations, "Number of stations (default 41)");
-  gen->add_option("-o,--output", g->output, "Output CSV (default: standard output)");
+  gen->add_option("--separation", g->separation, "Between the demihulls' centreplanes [m] (catamaran)");
+  gen->add_option("--curves", g->curves, "CSV x,area,beam,draft: sectional area, beam and draft curves (lewis)");
+  gen->add_option("--points", g->points, "Points per Lewis section, keel to waterline (default 41)");
+  gen->add_option("-o,--output", g->output, "Output .csv or .offsets (default: standard output; a catamaran is native)");
   gen->callback([&action, g, gen] {
     action = [g, gen] {
       hullgen::Hull h;
-      if (g->kind == "wigley") {
+      if (g->kind == "wigley" || g->kind == "catamaran") {
         hullgen::WigleyParameters p = g->wigley;
         if (gen->count("--length")) p.length = g->length;
         if (gen->count("--beam")) p.beam = g->beam;
         if (gen->count("--draft")) p.draft = g->draft;
         if (gen->count("--depth")) p.depth = g->depth;
         p.stations = g->stations;
-        h = hullgen::wigley_hull(p);
+        if (g->kind == "wigley") {
+          h = hullgen::wigley_hull(p);
+        } else {
+          if (!gen->count("--separation")) throw core::InputError("--separation", "", "is required for a catamaran");
+          h = hullgen::wigley_catamaran({p, g->separation});
+        }
+      } else if (g->kind == "lewis") {
+        if (g->curves.empty()) throw core::InputError("--curves", "", "is required for a Lewis hull (CSV x,area,beam,draft)");
+        std::ifstream in(g->curves);
+        if (!in) throw core::InputError(g->curves, "", "cannot open file for reading");
+        LewisHullParameters p;
+        p.stations = parse_lewis_curves(in, g->curves);
+        p.source = g->curves;
+        p.depth = gen->count("--depth") ? g->depth : 0.0;
+        p.points = g->points;
+        h = lewis_hull(p);
       } else {
         for (const char* k : {"--length", "--beam", "--depth"})
           if (!gen->count(k)) throw core::InputError(k, "", "is required for a barge");
         h = hullgen::barge_hull({g->length, g->beam, g->depth, g->stations});
       }
-      emit(g->output, hullgen::format_long_csv(h));
+      emit(g->output, hullgen::format_offsets_for(g->output, h));
     };
   });
 
   struct Info {
-    std::string file, units = "m";
+    HullInput input;
     double draft = 0, trim_deg = 0, kg = std::numeric_limits<double>::quiet_NaN(), rho = 1025.0;
     bool json = false;
   };
   auto in = std::make_shared<Info>();
   CLI::App* info = hull->add_subcommand("info", "Hydrostatics at a draft and trim");
-  info->add_option("file", in->file, "Hull offsets (long CSV x,z,y)")->required();
+  in->input.add_options(info);
   info->add_option("--draft", in->draft, "Draft above the baseline at mid-length [m]")->required();
   info->add_option("--trim", in->trim_deg, "Trim [deg], positive bow down");
   info->add_option("--kg", in->kg, "Centre of gravity above the baseline [m] (for GM)");
   info->add_option("--rho", in->rho, "Water density [kg/m^3] (default 1025)");
-  info->add_option("--units", in->units, "Length unit of the file: m, mm, cm, ft, in (default m)");
   info->add_flag("--json", in->json, "JSON instead of a table");
   info->callback([&action, in] {
     action = [in] {
       core::check::positive(in->draft, "--draft");
       core::check::in_range(in->trim_deg, -20.0, 20.0, "--trim");
-      const hullgen::Hull h = read_hull(in->file, in->units);
+      const hullgen::Hull h = in->input.read();
       const hullgen::FloatingPosition pos{in->draft, in->trim_deg * core::kPi / 180.0, 0.5 * (h.x_aft() + h.x_fore())};
       const hullgen::Hydrostatics s = hullgen::compute_hydrostatics(h, pos, in->rho, in->kg);
       const std::pair<const char*, double> rows[] = {
           {"volume", s.volume}, {"displacement", s.displacement}, {"waterplane_area", s.waterplane_area},
           {"lcb", s.lcb}, {"vcb", s.vcb}, {"kb", s.kb}, {"lcf", s.lcf}, {"bmt", s.bmt}, {"bml", s.bml},
           {"gmt", s.gmt}, {"gml", s.gml}, {"draft", s.draft}, {"trim_deg", in->trim_deg},
-          {"length_waterline", s.length_waterline}, {"max_beam", s.max_beam}};
+          {"length_waterline", s.length_waterline}, {"max_beam", s.max_beam},
+          {"demihull_separation", h.demihull_separation}};
       std::ostringstream out;
       if (in->json) {
         out << "{";
@@ -113,7 +131,7 @@ void register_hull(CLI::App& app, Action& action) {
         out << "}\n";
       } else {
         out << "quantity,value,unit\n";
-        const char* units[] = {"m3", "kg", "m2", "m", "m", "m", "m", "m", "m", "m", "m", "m", "deg", "m", "m"};
+        const char* units[] = {"m3", "kg", "m2", "m", "m", "m", "m", "m", "m", "m", "m", "m", "deg", "m", "m", "m"};
         int i = 0;
         for (const auto& [k, v] : rows) out << k << ',' << json_value(v) << ',' << units[i++] << '\n';
       }
@@ -121,23 +139,25 @@ void register_hull(CLI::App& app, Action& action) {
     };
   });
 
+  register_hull_fair(*hull, action);
+
   struct Sections {
-    std::string file, output, units = "m";
+    HullInput input;
+    std::string output;
     double draft = 0, trim_deg = 0;
     int stations = 0;
   };
   auto sc = std::make_shared<Sections>();
   CLI::App* sec = hull->add_subcommand("sections", "Half sections at a draft (section axes, z up from the waterline)");
-  sec->add_option("file", sc->file, "Hull offsets (long CSV x,z,y)")->required();
+  sc->input.add_options(sec);
   sec->add_option("--draft", sc->draft, "Draft above the baseline at mid-length [m]")->required();
   sec->add_option("--trim", sc->trim_deg, "Trim [deg], positive bow down");
   sec->add_option("--stations", sc->stations, "Resample to N stations refined towards the ends");
-  sec->add_option("--units", sc->units, "Length unit of the file (default m)");
   sec->add_option("-o,--output", sc->output, "Output CSV x,y,z (default: standard output)");
   sec->callback([&action, sc] {
     action = [sc] {
       core::check::positive(sc->draft, "--draft");
-      hullgen::Hull h = read_hull(sc->file, sc->units);
+      hullgen::Hull h = sc->input.read();
       if (sc->stations > 0) h = hullgen::resample_stations(h, sc->stations);
       const hullgen::FloatingPosition pos{sc->draft, sc->trim_deg * core::kPi / 180.0, 0.5 * (h.x_aft() + h.x_fore())};
       std::ostringstream out;

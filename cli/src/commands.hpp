@@ -16,6 +16,7 @@ using Action = std::function<void()>;
 void register_section2d(CLI::App& app, Action& action);
 void register_rao(CLI::App& app, Action& action);
 void register_hull(CLI::App& app, Action& action);
+void register_hull_fair(CLI::App& hull, Action& action);  // `hull fair`, called by register_hull
 void register_waves(CLI::App& app, Action& action);
 void register_kernel(CLI::App& app, Action& action);
 

@@ -15,7 +15,7 @@
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/hullgen/hydrostatics.hpp"
-#include "seakeep/hullgen/offsets_io.hpp"
+#include "seakeep/hullgen/offsets_file.hpp"
 #include "seakeep/hullgen/sections.hpp"
 #include "seakeep/strip/motions.hpp"
 
@@ -27,7 +27,13 @@ const char* kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 hullgen::Hull load_hull(const CaseFile& c) {
   if (!c.offsets.empty()) {
-    hullgen::Hull hull = hullgen::read_long_csv(c.offsets, c.unit_scale);
+    hullgen::OffsetsReadOptions o;
+    o.format = hullgen::offsets_format(c.offsets_format, "hull.format");
+    if (c.units_given) o.unit_scale = c.unit_scale;
+    hullgen::Hull hull = hullgen::read_offsets_file(c.offsets, o);
+    if (hull.demihull_separation > 0.0)
+      throw core::InputError(c.path, "hull.offsets",
+                             "'" + c.offsets + "' is a demihull pair: strip theory here is monohull (hull info gives the pair's hydrostatics)");
     return c.stations > 0 ? hullgen::resample_stations(hull, c.stations) : hull;
   }
   if (c.generator == "wigley") {

@@ -69,6 +69,10 @@ Hull parse_pdstrip_sections(std::istream& in, const std::string& source, double 
   for (long s = 0; s < nse; ++s) {
     const double x = w.number("x");
     const long station_line = w.line();
+    if (!hull.stations.empty() && !(x * unit_scale > hull.stations.back().x))
+      throw InputError(core::file_line(source, station_line), "x",
+                       "value " + core::check::number(x) + " does not increase from the previous station's " +
+                           core::check::number(hull.stations.back().x / unit_scale) + " (non-monotone stations)");
     const long nof = w.count("nof", 2, 100000);
     const long ngap = w.count("ngap", 0, nof);
     if (ngap > 0)

@@ -95,6 +95,7 @@ Hull resample_stations(const Hull& hull, int count) {
   core::check::positive_count(count, 2, "stations");
   Hull out;
   out.name = hull.name;
+  out.demihull_separation = hull.demihull_separation;
   const double a = hull.x_aft(), b = hull.x_fore();
   for (int i = 0; i < count; ++i) {
     const double t = static_cast<double>(i) / (count - 1);
