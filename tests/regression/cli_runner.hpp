@@ -46,4 +46,11 @@ inline CliRun run(const std::string& args) {
   return r;
 }
 
+// The number after `"key": ` in a flat JSON object, or -1e300 when the key is missing.
+inline double json_field(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return -1e300;
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
 }  // namespace seakeep::test

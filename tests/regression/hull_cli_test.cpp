@@ -7,16 +7,9 @@
 
 #include <string>
 
+using seakeep::test::json_field;
 using seakeep::test::run;
 using seakeep::test::scratch;
-
-namespace {
-double field(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": ");
-  if (at == std::string::npos) return -1e300;
-  return std::stod(json.substr(at + key.size() + 4));
-}
-}  // namespace
 
 TEST(HullCli, InfoJsonOfAGeneratedWigley) {
   const std::string file = (scratch() / "wigley.csv").string();
@@ -27,11 +20,11 @@ TEST(HullCli, InfoJsonOfAGeneratedWigley) {
   const double v = 0.3 * 3.0 * 0.1875 / 2.0 * (2.0 / 3.0) * (4.0 / 3.0 + 4.0 * 0.2 / 15.0);
   // 41 points per station: the section polygons lose 2.4e-4 of the area (fine sampling converges
   // to 1e-6, hullgen_tests).
-  EXPECT_NEAR(field(r.out, "volume"), v, 5e-4 * v);
-  EXPECT_NEAR(field(r.out, "displacement"), 1000.0 * v, 5e-4 * 1000.0 * v);
-  for (const char* key : {"waterplane_area", "lcb", "vcb", "lcf", "bmt", "bml"}) EXPECT_GT(field(r.out, key), -1e300) << key;
-  EXPECT_LT(field(r.out, "vcb"), 0.0);  // below the waterline
-  EXPECT_NEAR(field(r.out, "lcb"), 0.0, 1e-9);
+  EXPECT_NEAR(json_field(r.out, "volume"), v, 5e-4 * v);
+  EXPECT_NEAR(json_field(r.out, "displacement"), 1000.0 * v, 5e-4 * 1000.0 * v);
+  for (const char* key : {"waterplane_area", "lcb", "vcb", "lcf", "bmt", "bml"}) EXPECT_GT(json_field(r.out, key), -1e300) << key;
+  EXPECT_LT(json_field(r.out, "vcb"), 0.0);  // below the waterline
+  EXPECT_NEAR(json_field(r.out, "lcb"), 0.0, 1e-9);
 }
 
 TEST(HullCli, BadInputIsRefused) {

@@ -9,16 +9,11 @@
 
 #include "cli_runner.hpp"
 
+using seakeep::test::json_field;
 using seakeep::test::run;
 using seakeep::test::scratch;
 
 namespace {
-
-double field(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": ");
-  if (at == std::string::npos) return -1e300;
-  return std::stod(json.substr(at + key.size() + 4));
-}
 
 std::string write(const std::string& name, const std::string& text) {
   const auto path = scratch() / name;
@@ -35,7 +30,7 @@ TEST(HullOffsetsCli, NativeAndLongCsvGiveTheSameHydrostatics) {
   const auto a = run("hull info " + csv + " --draft 0.15 --json"), b = run("hull info " + native + " --draft 0.15 --json");
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
-  for (const char* k : {"volume", "waterplane_area", "vcb", "bmt", "bml"}) EXPECT_DOUBLE_EQ(field(a.out, k), field(b.out, k)) << k;
+  for (const char* k : {"volume", "waterplane_area", "vcb", "bmt", "bml"}) EXPECT_DOUBLE_EQ(json_field(a.out, k), json_field(b.out, k)) << k;
   // The same file without its extension is recognised by its first line, or by --format.
   const std::string bare = (scratch() / "w_native").string();
   std::filesystem::copy_file(native, bare, std::filesystem::copy_options::overwrite_existing);
@@ -48,8 +43,8 @@ TEST(HullOffsetsCli, PdstripSectionsAreRead) {
   const std::string f = write("geomet.out", "3 T 1.5\n-5 3 0\n0 2 2\n0 0 1.5\n0 3 0\n0 2 2\n0 0 1.5\n5 3 0\n0 2 2\n0 0 1.5\n");
   const auto r = run("hull info " + f + " --draft 1 --rho 1000 --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NEAR(field(r.out, "volume"), 40.0, 1e-9);
-  EXPECT_NEAR(field(r.out, "bmt"), 16.0 / 12.0, 1e-9);
+  EXPECT_NEAR(json_field(r.out, "volume"), 40.0, 1e-9);
+  EXPECT_NEAR(json_field(r.out, "bmt"), 16.0 / 12.0, 1e-9);
 }
 
 TEST(HullOffsetsCli, CatamaranHydrostaticsCountBothDemihulls) {
@@ -59,12 +54,12 @@ TEST(HullOffsetsCli, CatamaranHydrostaticsCountBothDemihulls) {
   const auto m = run("hull info " + mono + " --draft 0.1875 --json"), c = run("hull info " + cat + " --draft 0.1875 --json");
   ASSERT_EQ(c.status, 0) << c.err;
   // (values printed with 10 significant digits)
-  EXPECT_NEAR(field(c.out, "volume"), 2.0 * field(m.out, "volume"), 1e-9 * field(c.out, "volume"));
-  EXPECT_NEAR(field(c.out, "waterplane_area"), 2.0 * field(m.out, "waterplane_area"), 1e-9 * field(c.out, "waterplane_area"));
+  EXPECT_NEAR(json_field(c.out, "volume"), 2.0 * json_field(m.out, "volume"), 1e-9 * json_field(c.out, "volume"));
+  EXPECT_NEAR(json_field(c.out, "waterplane_area"), 2.0 * json_field(m.out, "waterplane_area"), 1e-9 * json_field(c.out, "waterplane_area"));
   // BMt = (I_T,demi + Awp,demi (s/2)^2) / V_demi, the parallel-axis theorem.
-  const double awp = field(m.out, "waterplane_area"), v = field(m.out, "volume");
-  EXPECT_NEAR(field(c.out, "bmt"), field(m.out, "bmt") + awp * 0.36 / v, 1e-8);
-  EXPECT_NEAR(field(c.out, "bml"), field(m.out, "bml"), 1e-9 * field(m.out, "bml"));
+  const double awp = json_field(m.out, "waterplane_area"), v = json_field(m.out, "volume");
+  EXPECT_NEAR(json_field(c.out, "bmt"), json_field(m.out, "bmt") + awp * 0.36 / v, 1e-8);
+  EXPECT_NEAR(json_field(c.out, "bml"), json_field(m.out, "bml"), 1e-9 * json_field(m.out, "bml"));
   // A pair cannot be written as long CSV.
   const std::string bad = (scratch() / "cat.csv").string();
   EXPECT_EQ(run("hull generate catamaran --separation 1.2 -o " + bad).status, 2);
@@ -79,7 +74,7 @@ TEST(HullOffsetsCli, LewisHullFromCurves) {
   const auto r = run("hull info " + out + " --draft 1 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   // Simpson over the three stations of the area curve 0, 1.5, 0: V = (5/3)(4 x 1.5) = 10 m^3.
-  EXPECT_NEAR(field(r.out, "volume"), 10.0, 1e-4);
+  EXPECT_NEAR(json_field(r.out, "volume"), 10.0, 1e-4);
 }
 
 TEST(HullOffsetsCli, FairReportsTheResidualAndWritesOffsets) {
@@ -90,7 +85,7 @@ TEST(HullOffsetsCli, FairReportsTheResidualAndWritesOffsets) {
   EXPECT_NE(r.out.find("rms_residual,"), std::string::npos) << r.out;
   const auto a = run("hull info " + in + " --draft 0.1875 --json"), b = run("hull info " + out + " --draft 0.1875 --json");
   ASSERT_EQ(b.status, 0) << b.err;
-  EXPECT_NEAR(field(b.out, "volume"), field(a.out, "volume"), 2e-3 * field(a.out, "volume"));
+  EXPECT_NEAR(json_field(b.out, "volume"), json_field(a.out, "volume"), 2e-3 * json_field(a.out, "volume"));
 }
 
 TEST(HullOffsetsCli, BadInputExits2NamingFileLineAndFieldWithoutOutput) {
