@@ -20,7 +20,7 @@ double Hull::depth() const {
 
 void check_hull(const Hull& hull, const std::string& source, const std::vector<std::vector<long>>& lines) {
   auto where = [&](std::size_t i, std::size_t j) {
-    return core::file_line(source, lines.empty() ? 0 : lines[i][j]);
+    return core::file_line(source, i < lines.size() && j < lines[i].size() ? lines[i][j] : 0);
   };
   if (!std::isfinite(hull.demihull_separation) || hull.demihull_separation < 0.0)
     throw InputError(source, "separation", "value " + number(hull.demihull_separation) + " must be >= 0");

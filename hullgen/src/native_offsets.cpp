@@ -93,6 +93,10 @@ Hull parse_native_offsets(std::istream& in, const std::string& source, std::opti
     point_lines.back().push_back(l.number);
   }
   if (hull.stations.empty()) throw InputError(source, "station", "no stations");
+  for (std::size_t s = 0; s < hull.stations.size(); ++s)
+    if (hull.stations[s].points.size() < 2)
+      throw InputError(core::file_line(source, station_lines[s]), "station",
+                       "station x = " + number(hull.stations[s].x) + " has fewer than 2 points");
 
   // Keel rise: the keel point is kept only when the points start above it.
   for (std::size_t s = 0; s < hull.stations.size(); ++s) {

@@ -8,6 +8,8 @@ namespace {
 
 class CholmodCholesky final : public SparseCholesky {
  public:
+  CholmodCholesky() { solver_.cholmod().print = 0; }  // failures come back as a status, not as text on stderr
+
   SolverStatus factorize(const Eigen::SparseMatrix<double>& a) override {
     solver_.compute(a);
     factored_ = solver_.info() == Eigen::Success;

@@ -22,8 +22,8 @@ double rel(double a, double b) { return std::abs(a / b - 1.0); }
 }  // namespace
 
 TEST(Hydrostatics, WigleyFamilyMatchesClosedForms) {
-  for (double a2 : {0.0, 0.2, 0.6})
-    for (double alpha : {0.0, 1.0}) {
+  for (double a2 : {-0.3, 0.0, 0.2, 0.6})
+    for (double alpha : {0.0, 0.5, 1.0}) {
       WigleyParameters p;
       p.a2 = a2;
       p.alpha = alpha;

@@ -108,6 +108,8 @@ TEST(NativeOffsets, BadInputNamesFileLineAndField) {
             "h.offsets:3: field 'z': value 0.2 lies below the station's keel 0.5");
   EXPECT_EQ(native_error(head + "station 0\n0 0\n1 1\n0.5 1\nstation 1\n0 0\n1 1\n"),
             "h.offsets:5: field 'z': value 0.5 is below the previous point's 1: points must run from keel to deck");
+  EXPECT_EQ(native_error(head + "station 0\n0 0\n1 1\nstation 1\n"),
+            "h.offsets:5: field 'station': station x = 1 has fewer than 2 points");
   EXPECT_EQ(native_error(head + "draft 1\nstation 0\n"),
             "h.offsets:2: field 'draft': unknown header key (units, x-axis, z-datum, separation, name, station)");
   EXPECT_EQ(native_error("station 0\n0 0\n"),
