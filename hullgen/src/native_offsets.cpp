@@ -54,7 +54,7 @@ Hull parse_native_offsets(std::istream& in, const std::string& source, std::opti
       separation = detail::parse_number(value, source, l.number, "separation");
       if (!(separation > 0.0)) throw InputError(where(l), "separation", "value " + value + " must be > 0");
     } else if (key == "name") {
-      hull.name = value;
+      hull.name = source + " (" + value + ")";  // messages keep naming the file
     } else {
       throw InputError(where(l), key, "unknown header key (units, x-axis, z-datum, separation, name, station)");
     }
