@@ -8,6 +8,7 @@ add_library(seakeep_cli_lib STATIC
   src/roll_damping_model.cpp
   src/hull_to_strip.cpp
   src/hull_source.cpp
+  src/lewis_hull.cpp
   src/output.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
 target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -17,6 +18,8 @@ seakeep_target_options(seakeep_cli_lib)
 add_executable(seakeep
   src/main.cpp
   src/cmd_hull.cpp
+  src/cmd_hull_fair.cpp
+  src/hull_input.cpp
   src/cmd_rao.cpp
   src/cmd_section2d.cpp
   src/cmd_waves.cpp

@@ -28,12 +28,16 @@ seakeep_test(strip_tests
 
 seakeep_test(cli_tests
   SOURCES regression/section2d_cli_test.cpp regression/rao_cli_test.cpp regression/hull_cli_test.cpp
+          regression/hull_offsets_cli_test.cpp
   LIBS seakeep::core)
 add_dependencies(cli_tests seakeep)
 
 seakeep_test(hullgen_tests
-  SOURCES unit/hullgen/hydrostatics_test.cpp
+  SOURCES unit/hullgen/hydrostatics_test.cpp unit/hullgen/fairing_test.cpp unit/hullgen/offsets_formats_test.cpp
   LIBS seakeep::hullgen)
+seakeep_test(lewis_hull_tests
+  SOURCES unit/hullgen/lewis_hull_test.cpp
+  LIBS seakeep::cli_lib)
 
 seakeep_test(strip_theory_tests
   SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp validation/roll_damping_effect_test.cpp

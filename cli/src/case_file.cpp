@@ -12,6 +12,7 @@
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/validate.hpp"
+#include "seakeep/hullgen/offsets_file.hpp"
 #include "seakeep/hullgen/offsets_io.hpp"
 
 namespace seakeep::cli {
@@ -136,7 +137,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
 
   // [hull]
   const toml::table* hull = r.table("hull", true);
-  r.only(*hull, "hull", {"offsets", "mesh", "up", "units", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
+  r.only(*hull, "hull", {"offsets", "mesh", "up", "units", "format", "generator", "stations", "length", "beam", "draft", "depth", "a2", "alpha"});
   const auto offsets = r.text(hull, "hull", "offsets");
   const auto generator = r.text(hull, "hull", "generator");
   const auto mesh = r.text(hull, "hull", "mesh");
@@ -152,10 +153,17 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
   }
   if (offsets || mesh) {
     if (offsets) c.offsets = (folder / *offsets).string();
+    c.units_given = r.node(hull, "units") != nullptr;
     c.unit_scale = hullgen::length_unit_scale(r.text(hull, "hull", "units").value_or("m"));
+    if (const auto f = r.text(hull, "hull", "format")) {
+      if (mesh) throw InputError(r.where(r.node(hull, "format")), "hull.format", "applies to hull.offsets only");
+      hullgen::offsets_format(*f, r.where(r.node(hull, "format")));
+      c.offsets_format = *f;
+    }
     for (const char* k : {"length", "beam", "draft", "depth", "a2", "alpha"})
       if (r.node(hull, k)) throw InputError(r.where(r.node(hull, k)), std::string("hull.") + k, "applies to a generator only");
   } else {
+    if (r.node(hull, "format")) throw InputError(r.where(r.node(hull, "format")), "hull.format", "applies to hull.offsets only");
     c.generator = *generator;
     if (c.generator == "wigley") {
       c.wigley.length = r.number(hull, "hull", "length").value_or(c.wigley.length);
