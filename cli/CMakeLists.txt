@@ -6,10 +6,12 @@ add_library(seakeep_cli_lib STATIC
   src/case_file.cpp
   src/rao_job.cpp
   src/hull_to_strip.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/progress.cpp
+  src/rao_tables.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
 target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seakeep_cli_lib PUBLIC seakeep::strip seakeep::hullgen seakeep::core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(seakeep_cli_lib PUBLIC seakeep::strip seakeep::hullgen seakeep::waves seakeep::core PRIVATE tomlplusplus::tomlplusplus)
 seakeep_target_options(seakeep_cli_lib)
 
 add_executable(seakeep
@@ -18,7 +20,9 @@ add_executable(seakeep
   src/cmd_rao.cpp
   src/cmd_section2d.cpp
   src/cmd_waves.cpp
-  src/cmd_kernel.cpp)
+  src/cmd_kernel.cpp
+  src/cmd_timeseries.cpp
+  src/spectrum_options.cpp)
 find_package(nlohmann_json 3.11 REQUIRED)
 target_link_libraries(seakeep PRIVATE seakeep::cli_lib CLI11::CLI11 seakeep::waves nlohmann_json::nlohmann_json)
 target_link_libraries(seakeep PRIVATE seakeep::acv_kernel_config seakeep::acv_kernel)

@@ -59,7 +59,7 @@ seakeep_test(waves_validation_tests
   LIBS seakeep::waves)
 find_package(nlohmann_json 3.11 REQUIRED)
 seakeep_test(waves_cli_tests
-  SOURCES regression/waves_cli_test.cpp
+  SOURCES regression/waves_cli_test.cpp regression/timeseries_cli_test.cpp
   LIBS seakeep::core nlohmann_json::nlohmann_json)
 add_dependencies(waves_cli_tests seakeep)
 

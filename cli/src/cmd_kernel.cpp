@@ -6,11 +6,11 @@
 #include <map>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include "args.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "seakeep/acv_kernel/kernel_table.hpp"
 #include "seakeep/acv_kernel/ks_kernel.hpp"
 #include "seakeep/acv_kernel/table_config.hpp"
@@ -85,18 +85,9 @@ void run_eval(const EvalArgs& a) {
               << " everywhere (largest error estimate " << core::check::number(worst) << ")\n";
 }
 
-void progress_bar(std::size_t done, std::size_t total) {
-  const int width = 40;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
-            << total << std::flush;
-  if (done == total) std::cerr << "\n";
-}
-
 void run_tabulate(const std::string& config, const std::string& output) {
   const ak::TableSpec spec = ak::read_table_config(config);
-  const bool tty = isatty(2) != 0;
-  const ak::KernelTable t = ak::generate_table(spec, tty ? progress_bar : std::function<void(std::size_t, std::size_t)>{});
+  const ak::KernelTable t = ak::generate_table(spec, terminal_progress());
   ak::write_table(output, t);
   if (t.max_error() > spec.tol)
     std::cerr << "seakeep: warning: largest slice error estimate " << core::check::number(t.max_error())

@@ -14,59 +14,20 @@
 #include "seakeep/core/validate.hpp"
 #include "seakeep/waves/explosion.hpp"
 #include "seakeep/waves/spectrum.hpp"
+#include "spectrum_options.hpp"
 
 namespace seakeep::cli {
 
 namespace {
 
-struct SpectrumArgs {
-  std::string type = "jonswap";
-  double hs = 0, tp = 0, tz = 0, t1 = 0;
-  double gamma = 3.3, sigma_a = 0.07, sigma_b = 0.09;
-  bool renormalise = false;
-  std::vector<double> ochi_hubble;  // hs1,wm1,lambda1,hs2,wm2,lambda2
+struct SpectrumCommandArgs {
+  SpectrumArgs sea;
   std::string omega_range = "0.05:3.0:300";
   std::string output;
 };
 
-std::unique_ptr<waves::WaveSpectrum> make_spectrum(const SpectrumArgs& a, const CLI::App& cmd) {
-  auto given = [&](const char* n) { return cmd.count(n) > 0; };
-  auto need = [&](const char* n) {
-    if (!given(n)) throw core::InputError(n, "", "is required for --type " + a.type);
-  };
-  if (a.type == "ochi-hubble") {
-    if (a.ochi_hubble.size() != 6)
-      throw core::InputError("--ochi-hubble", "", "needs six values hs1,omega_m1,lambda1,hs2,omega_m2,lambda2");
-    const auto& p = a.ochi_hubble;
-    return std::make_unique<waves::OchiHubble>(waves::OchiHubblePart{p[0], p[1], p[2]}, waves::OchiHubblePart{p[3], p[4], p[5]});
-  }
-  need("--hs");
-  core::check::positive(a.hs, "hs", "--hs");
-  if (a.type == "pierson-moskowitz") {
-    if (given("--tp")) return std::make_unique<waves::PiersonMoskowitz>(a.hs, a.tp);
-    return std::make_unique<waves::PiersonMoskowitz>(waves::pierson_moskowitz_fully_developed(a.hs));
-  }
-  if (a.type == "bretschneider") {
-    const int periods = static_cast<int>(given("--tp") + given("--tz") + given("--t1"));
-    if (periods != 1) throw core::InputError("--tp", "", "give exactly one of --tp, --tz, --t1 for --type bretschneider");
-    if (given("--tz")) return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_tz(a.hs, a.tz));
-    if (given("--t1")) return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_t1(a.hs, a.t1));
-    return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_tp(a.hs, a.tp));
-  }
-  need("--tp");
-  if (a.type == "torsethaugen") return std::make_unique<waves::Torsethaugen>(a.hs, a.tp, a.renormalise);
-  waves::JonswapParameters p;
-  p.hs = a.hs;
-  p.tp = a.tp;
-  p.gamma = a.gamma;
-  p.sigma_a = a.sigma_a;
-  p.sigma_b = a.sigma_b;
-  p.renormalise = a.renormalise;
-  return std::make_unique<waves::Jonswap>(p);
-}
-
-void run_spectrum(const SpectrumArgs& a, const CLI::App& cmd) {
-  const auto s = make_spectrum(a, cmd);
+void run_spectrum(const SpectrumCommandArgs& a, const CLI::App& cmd) {
+  const auto s = make_spectrum(a.sea, cmd);
   const auto omegas = parse_range(a.omega_range, "--omega-range");
   for (double w : omegas) core::check::non_negative(w, "omega", "--omega-range");
   const double m0 = waves::spectral_moment(*s, 0.0);
@@ -163,19 +124,9 @@ void register_waves(CLI::App& app, Action& action) {
   CLI::App* waves_cmd = app.add_subcommand("waves", "Wave spectra and explosion-generated waves");
   waves_cmd->require_subcommand(1);
 
-  auto s = std::make_shared<SpectrumArgs>();
+  auto s = std::make_shared<SpectrumCommandArgs>();
   CLI::App* spec = waves_cmd->add_subcommand("spectrum", "Tabulate a wave spectrum S(omega) as CSV");
-  spec->add_option("--type", s->type, "jonswap (default), pierson-moskowitz, bretschneider, ochi-hubble, torsethaugen")
-      ->check(CLI::IsMember({"jonswap", "pierson-moskowitz", "bretschneider", "ochi-hubble", "torsethaugen"}));
-  spec->add_option("--hs", s->hs, "Significant wave height Hs [m]");
-  spec->add_option("--tp", s->tp, "Peak period Tp [s]");
-  spec->add_option("--tz", s->tz, "Mean zero-crossing period Tz [s] (bretschneider)");
-  spec->add_option("--t1", s->t1, "Mean period T1 = 2 pi m0/m1 [s] (bretschneider)");
-  spec->add_option("--gamma", s->gamma, "JONSWAP peak enhancement factor (default 3.3)");
-  spec->add_option("--sigma-a", s->sigma_a, "JONSWAP width below the peak (default 0.07)");
-  spec->add_option("--sigma-b", s->sigma_b, "JONSWAP width above the peak (default 0.09)");
-  spec->add_flag("--renormalise", s->renormalise, "Scale JONSWAP / Torsethaugen so that m0 = Hs^2/16 exactly");
-  spec->add_option("--ochi-hubble", s->ochi_hubble, "hs1,omega_m1,lambda1,hs2,omega_m2,lambda2 [m, rad/s, -]")->delimiter(',');
+  add_spectrum_options(*spec, s->sea, "--type");
   spec->add_option("--omega-range", s->omega_range, "START:STOP:COUNT frequencies [rad/s] (default 0.05:3.0:300)");
   spec->add_option("-o,--output", s->output, "Output CSV (default: standard output)");
   spec->callback([&action, s, spec] { action = [s, spec] { run_spectrum(*s, *spec); }; });

@@ -1,0 +1,60 @@
+#include "spectrum_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "seakeep/core/error.hpp"
+#include "seakeep/core/validate.hpp"
+
+namespace seakeep::cli {
+
+void add_spectrum_options(CLI::App& cmd, SpectrumArgs& s, const std::string& type_option) {
+  cmd.add_option(type_option, s.type, "jonswap (default), pierson-moskowitz, bretschneider, ochi-hubble, torsethaugen")
+      ->check(CLI::IsMember({"jonswap", "pierson-moskowitz", "bretschneider", "ochi-hubble", "torsethaugen"}));
+  cmd.add_option("--hs", s.hs, "Significant wave height Hs [m]");
+  cmd.add_option("--tp", s.tp, "Peak period Tp [s]");
+  cmd.add_option("--tz", s.tz, "Mean zero-crossing period Tz [s] (bretschneider)");
+  cmd.add_option("--t1", s.t1, "Mean period T1 = 2 pi m0/m1 [s] (bretschneider)");
+  cmd.add_option("--gamma", s.gamma, "JONSWAP peak enhancement factor (default 3.3)");
+  cmd.add_option("--sigma-a", s.sigma_a, "JONSWAP width below the peak (default 0.07)");
+  cmd.add_option("--sigma-b", s.sigma_b, "JONSWAP width above the peak (default 0.09)");
+  cmd.add_flag("--renormalise", s.renormalise, "Scale JONSWAP / Torsethaugen so that m0 = Hs^2/16 exactly");
+  cmd.add_option("--ochi-hubble", s.ochi_hubble, "hs1,omega_m1,lambda1,hs2,omega_m2,lambda2 [m, rad/s, -]")->delimiter(',');
+}
+
+std::unique_ptr<waves::WaveSpectrum> make_spectrum(const SpectrumArgs& a, const CLI::App& cmd) {
+  auto given = [&](const char* n) { return cmd.count(n) > 0; };
+  auto need = [&](const char* n) {
+    if (!given(n)) throw core::InputError(n, "", "is required for spectrum " + a.type);
+  };
+  if (a.type == "ochi-hubble") {
+    if (a.ochi_hubble.size() != 6)
+      throw core::InputError("--ochi-hubble", "", "needs six values hs1,omega_m1,lambda1,hs2,omega_m2,lambda2");
+    const auto& p = a.ochi_hubble;
+    return std::make_unique<waves::OchiHubble>(waves::OchiHubblePart{p[0], p[1], p[2]}, waves::OchiHubblePart{p[3], p[4], p[5]});
+  }
+  need("--hs");
+  core::check::positive(a.hs, "hs", "--hs");
+  if (a.type == "pierson-moskowitz") {
+    if (given("--tp")) return std::make_unique<waves::PiersonMoskowitz>(a.hs, a.tp);
+    return std::make_unique<waves::PiersonMoskowitz>(waves::pierson_moskowitz_fully_developed(a.hs));
+  }
+  if (a.type == "bretschneider") {
+    const int periods = static_cast<int>(given("--tp") + given("--tz") + given("--t1"));
+    if (periods != 1) throw core::InputError("--tp", "", "give exactly one of --tp, --tz, --t1 for spectrum bretschneider");
+    if (given("--tz")) return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_tz(a.hs, a.tz));
+    if (given("--t1")) return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_t1(a.hs, a.t1));
+    return std::make_unique<waves::PiersonMoskowitz>(waves::bretschneider_from_tp(a.hs, a.tp));
+  }
+  need("--tp");
+  if (a.type == "torsethaugen") return std::make_unique<waves::Torsethaugen>(a.hs, a.tp, a.renormalise);
+  waves::JonswapParameters p;
+  p.hs = a.hs;
+  p.tp = a.tp;
+  p.gamma = a.gamma;
+  p.sigma_a = a.sigma_a;
+  p.sigma_b = a.sigma_b;
+  p.renormalise = a.renormalise;
+  return std::make_unique<waves::Jonswap>(p);
+}
+
+}  // namespace seakeep::cli

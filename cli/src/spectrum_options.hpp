@@ -1,0 +1,32 @@
+// The options that name a wave spectrum and its parameters, shared by `seakeep waves spectrum`
+// (--type) and `seakeep timeseries` (--sea) so that both commands spell a sea the same way.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seakeep/waves/spectrum.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace seakeep::cli {
+
+struct SpectrumArgs {
+  std::string type = "jonswap";
+  double hs = 0, tp = 0, tz = 0, t1 = 0;
+  double gamma = 3.3, sigma_a = 0.07, sigma_b = 0.09;
+  bool renormalise = false;
+  std::vector<double> ochi_hubble;  // hs1,wm1,lambda1,hs2,wm2,lambda2
+};
+
+// Adds `type_option` (e.g. "--type" or "--sea") with the spectrum names, and --hs, --tp, --tz,
+// --t1, --gamma, --sigma-a, --sigma-b, --renormalise, --ochi-hubble to `cmd`.
+void add_spectrum_options(CLI::App& cmd, SpectrumArgs& args, const std::string& type_option);
+
+// The spectrum the parsed options name; InputError naming the option when one is missing or bad.
+std::unique_ptr<waves::WaveSpectrum> make_spectrum(const SpectrumArgs& args, const CLI::App& cmd);
+
+}  // namespace seakeep::cli
