@@ -11,6 +11,7 @@ seakeep_part(acv_kernel
   src/kernel_table.cpp
   src/table_file.cpp
   src/vehicle_waves.cpp
+  src/steady_motion.cpp
   src/panel_quadrature.cpp
   src/pressure_patch.cpp
   PUBLIC_LIBS seakeep::core

@@ -1,0 +1,82 @@
+// Steady motion of the cushion (THEORY-acv-kernel sections 7 and 10): the closed Rayleigh steady
+// elevation, the eps -> 0 limit of the fading-memory field (which the convolution of eqs. 96-100
+// equals at the same eps: tests/unit/acv_kernel/steady_convolution_test.cpp) and its wave resistance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "seakeep/acv_kernel/pressure_patch.hpp"
+#include "seakeep/acv_kernel/steady_motion.hpp"
+#include "seakeep/acv_kernel/vehicle_waves.hpp"
+#include "seakeep/core/error.hpp"
+
+namespace ak = seakeep::acv_kernel;
+
+namespace {
+
+// Value at eps = 0 of the polynomial through (eps_i, v_i) (Neville).
+double extrapolate_to_zero(const std::vector<double>& eps, std::vector<double> v) {
+  for (std::size_t m = 1; m < v.size(); ++m)
+    for (std::size_t i = 0; i + m < v.size(); ++i) v[i] = (eps[i + m] * v[i] - eps[i] * v[i + 1]) / (eps[i + m] - eps[i]);
+  return v.front();
+}
+
+}  // namespace
+
+// THEORY 7.1 quotes, for h = 1, F = 0.8 (alpha = 10, beta = 0.5, the table case of section 10):
+// zeta'(-6, 0) = -0.237 (the wave behind) and zeta'(+6, 0) = +0.009 (local field only, ahead).
+TEST(SteadyMotion, ClosedElevationMatchesTheQuotedValues) {
+  const ak::KernelParams p{1.0, 10.0, 0.5};
+  EXPECT_NEAR(ak::steady_elevation(p, 0.8, -6.0, 0.0), -0.237, 5e-4);
+  EXPECT_NEAR(ak::steady_elevation(p, 0.8, 6.0, 0.0), 0.009, 5e-4);
+}
+
+// Hydrostatic limit: as F -> 0 the steady waves (k0 = 1/F^2) leave the pressure's spectrum and
+// zeta' -> -P(x, y) (THEORY 2: a held pressure depresses the surface by p / rho g); the correction
+// is O(F^2) ~ 4e-4 at F = 0.02.
+TEST(SteadyMotion, SlowCraftDepressesTheSurfaceHydrostatically) {
+  for (double h : {1.0, ak::kDeepWater}) {
+    const ak::KernelParams p{h, 5.0, 0.5};
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, {0.9, 0.3}, {-1.0, 0.0}, {2.0, 1.0}})
+      EXPECT_NEAR(ak::steady_elevation(p, 0.02, x, y), -ak::pressure_patch(p, x, y), 2e-3) << h << " " << x << "," << y;
+  }
+}
+
+// Issue 6 acceptance: the eps -> 0 limit of the fading-memory field and of its wave resistance
+// equals the closed steady elevation (7.1) and wave resistance (7.2) within 0.1 %, sub- and
+// supercritical in finite depth (F^2 < h and > h) and in deep water. Neville extrapolation from
+// eps = 0.02, 0.01, 0.005, 0.0025. Measured: within 3e-5 (subcritical, deep) and 2e-4
+// (supercritical, where the eps-expansion is not analytic at theta_c, THEORY 10).
+TEST(SteadyMotion, FadingMemoryLimitEqualsClosedElevationAndResistance) {
+  struct Case {
+    double h, f;
+  };
+  const Case cases[] = {{1.0, 0.8}, {1.0, 1.2}, {1.0, 1.6}, {0.5, 0.5}, {0.5, 1.0}, {ak::kDeepWater, 0.8}};
+  const std::vector<double> eps = {0.02, 0.01, 0.005, 0.0025};
+  for (const auto& c : cases) {
+    const ak::KernelParams p{c.h, 5.0, 0.5};
+    std::vector<std::pair<double, double>> points = {{0.0, 0.0}};
+    if (c.h == 1.0 && (c.f == 0.8 || c.f == 1.2)) points.emplace_back(-1.0, 0.25);  // the stern edge
+    for (const auto& [x, y] : points) {
+      std::vector<double> z;
+      for (double e : eps) z.push_back(ak::steady_elevation(p, c.f, x, y, e));
+      const double closed = ak::steady_elevation(p, c.f, x, y);
+      const double limit = extrapolate_to_zero(eps, z);
+      std::printf("h %g F %g (%g, %g): closed %.8f, eps -> 0 %.8f (rel %.1e)\n", c.h, c.f, x, y, closed, limit,
+                  limit / closed - 1.0);
+      EXPECT_NEAR(limit / closed, 1.0, 1e-3) << c.h << " " << c.f << " " << x;
+    }
+    std::vector<double> cr;
+    for (double e : eps) cr.push_back(ak::fading_memory_wave_resistance(p, c.f, e));
+    const double closed = ak::steady_wave_resistance(p, c.f);
+    const double limit = extrapolate_to_zero(eps, cr);
+    std::printf("h %g F %g: C_R closed %.8f, eps -> 0 %.8f (rel %.1e)\n", c.h, c.f, closed, limit, limit / closed - 1.0);
+    EXPECT_NEAR(limit / closed, 1.0, 1e-3) << c.h << " " << c.f;
+  }
+  EXPECT_THROW(ak::fading_memory_wave_resistance({1.0, 5.0, 0.5}, 0.8, 0.0), seakeep::core::InputError);
+  EXPECT_THROW(ak::steady_elevation({1.0, 5.0, 0.5}, 0.0, 0.0, 0.0), seakeep::core::InputError);
+}
+
