@@ -10,6 +10,7 @@ seakeep_part(acv_kernel
   src/ks_series.cpp
   src/kernel_table.cpp
   src/table_file.cpp
+  src/table_journal.cpp
   src/vehicle_waves.cpp
   src/steady_motion.cpp
   src/panel_quadrature.cpp

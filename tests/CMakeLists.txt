@@ -66,5 +66,5 @@ add_dependencies(waves_cli_tests seakeep)
 
 seakeep_test(kernel_cli_tests
   SOURCES regression/kernel_cli_test.cpp
-  LIBS seakeep::acv_kernel)
+  LIBS seakeep::acv_kernel seakeep::acv_kernel_config)
 add_dependencies(kernel_cli_tests seakeep)

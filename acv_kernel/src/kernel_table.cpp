@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <thread>
 
 #include "seakeep/core/constants.hpp"
@@ -72,7 +73,35 @@ double KernelTable::max_error() const {
   return e;
 }
 
-KernelTable generate_table(const TableSpec& spec, const std::function<void(std::size_t, std::size_t)>& progress) {
+double KernelTable::quantisation_error() const {
+  double e = 0.0;
+  for (double v : slice_scale) e = std::max(e, 0.5 * v);
+  return e;
+}
+
+void KernelTable::quantise() {
+  if (spec.storage != ValueStorage::int16) return;
+  if (slice_scale.size() == values.size()) return;  // read from an int16 file: already quantised
+  slice_scale.assign(values.size(), 0.0);
+  for (std::size_t it = 0; it < values.size(); ++it) {
+    double m = 0.0;
+    for (double v : values[it]) m = std::max(m, std::abs(v));
+    const double scale = m / 32767.0;
+    slice_scale[it] = scale;
+    for (double& v : values[it]) v = scale > 0.0 ? static_cast<double>(std::lround(v / scale)) * scale : 0.0;
+  }
+}
+
+namespace {
+
+// Slices already computed (from a journal) and a callback for each slice when it completes.
+struct SliceHooks {
+  std::vector<const Slice*> preset;  // per slice: nullptr, or the stored result
+  std::function<void(std::size_t, const std::vector<double>&, double)> done;  // called under a lock
+};
+
+KernelTable generate(const TableSpec& spec, const std::function<void(std::size_t, std::size_t)>& progress,
+                     const SliceHooks& hooks) {
   spec.validate("table spec");
   KernelTable table;
   table.spec = spec;
@@ -98,7 +127,20 @@ KernelTable generate_table(const TableSpec& spec, const std::function<void(std::
     std::size_t ix;  // point index (series/direct)
   };
   std::vector<Item> items;
+  std::vector<std::size_t> first_item(nt, 0);
+  std::vector<std::atomic<int>> remaining(nt);
   for (std::size_t it = 0; it < nt; ++it) {
+    first_item[it] = items.size();
+    const Slice* pre = hooks.preset.empty() ? nullptr : hooks.preset[it];
+    if (pre != nullptr) {
+      if (pre->values.size() != table.values[it].size())
+        throw core::InputError("table journal", "stored_rx", "slice " + std::to_string(it) + " does not match the configuration");
+      table.values[it] = pre->values;
+      table.slice_error[it] = pre->error;
+      remaining[it] = 0;
+      continue;
+    }
+    remaining[it] = spec.method == KernelMethod::fft ? 1 : table.stored_rx[it];
     if (spec.method == KernelMethod::fft) items.push_back({it, 0});
     else
       for (int ix = 0; ix < table.stored_rx[it]; ++ix) items.push_back({it, static_cast<std::size_t>(ix)});
@@ -111,6 +153,7 @@ KernelTable generate_table(const TableSpec& spec, const std::function<void(std::
   std::atomic<std::size_t> done{0};
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
+  std::mutex done_lock;
   auto worker = [&] {
     try {
       for (std::size_t k = next++; k < items.size() && !failed; k = next++) {
@@ -134,6 +177,13 @@ KernelTable generate_table(const TableSpec& spec, const std::function<void(std::
           }
           item_error[k] = e;
         }
+        if (--remaining[item.it] == 0 && hooks.done) {
+          // Every item of this slice has finished: its values and errors are final.
+          double e = 0.0;
+          for (std::size_t j = first_item[item.it]; j < items.size() && items[j].it == item.it; ++j) e = std::max(e, item_error[j]);
+          const std::lock_guard<std::mutex> lock(done_lock);
+          hooks.done(item.it, table.values[item.it], e);
+        }
         ++done;
       }
     } catch (...) {
@@ -156,6 +206,29 @@ KernelTable generate_table(const TableSpec& spec, const std::function<void(std::
   for (std::size_t k = 0; k < items.size(); ++k)
     table.slice_error[items[k].it] = std::max(table.slice_error[items[k].it], item_error[k]);
   return table;
+}
+
+}  // namespace
+
+KernelTable generate_table(const TableSpec& spec, const std::function<void(std::size_t, std::size_t)>& progress) {
+  return generate(spec, progress, {});
+}
+
+KernelTable generate_table_resumable(const TableSpec& spec, const std::string& journal_path,
+                                     const std::function<void(std::size_t, std::size_t)>& progress, std::size_t* resumed) {
+  spec.validate("table spec");
+  const std::vector<Slice> old = open_journal(spec, journal_path);
+  SliceHooks hooks;
+  hooks.preset.assign(spec.times.size(), nullptr);
+  std::size_t count = 0;
+  for (const Slice& sl : old)
+    if (sl.index < spec.times.size() && hooks.preset[sl.index] == nullptr) {
+      hooks.preset[sl.index] = &sl;
+      ++count;
+    }
+  if (resumed) *resumed = count;
+  hooks.done = [&](std::size_t it, const std::vector<double>& v, double e) { append_journal(journal_path, it, v, e); };
+  return generate(spec, progress, hooks);
 }
 
 namespace {

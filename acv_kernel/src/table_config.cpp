@@ -78,6 +78,11 @@ TableSpec parse_table_config(const std::string& text, const std::string& source)
     if (!b) throw core::InputError(where(source, n), "trim", "must be true or false");
     s.trim = *b;
   }
+  if (const toml::node* n = root.get("storage")) {
+    auto m = n->value<std::string>();
+    if (!m || (*m != "f64" && *m != "int16")) throw core::InputError(where(source, n), "storage", "must be \"f64\" or \"int16\"");
+    s.storage = *m == "int16" ? ValueStorage::int16 : ValueStorage::f64;
+  }
   const double threads = number(root, "threads", source, false, 0);
   if (!(threads >= 0 && threads <= 256 && threads == std::floor(threads)))
     throw core::InputError(where(source, root.get("threads")), "threads", "must be a whole number 0..256");
@@ -88,7 +93,7 @@ TableSpec parse_table_config(const std::string& text, const std::string& source)
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (key != "depth" && key != "alpha" && key != "beta" && key != "tol" && key != "method" &&
-        key != "trim" && key != "threads" && key != "times" && key != "rx" && key != "ry")
+        key != "trim" && key != "threads" && key != "storage" && key != "times" && key != "rx" && key != "ry")
       throw core::InputError(where(source, &v), key, "unknown key");
   }
   s.validate(core::file_line(source, 0));

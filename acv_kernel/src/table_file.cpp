@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 #include "seakeep/acv_kernel/kernel_table.hpp"
@@ -76,7 +77,10 @@ std::uint32_t crc32(const unsigned char* data, std::size_t n) {
   return c ^ 0xFFFFFFFFu;
 }
 
-std::string serialize_table(const KernelTable& t) {
+std::string serialize_table(const KernelTable& computed) {
+  KernelTable t = computed;
+  t.quantise();
+  const bool q16 = t.spec.storage == ValueStorage::int16;
   Writer w;
   w.raw(kMagic, 8);
   w.put<std::uint32_t>(kTableVersion);
@@ -87,6 +91,8 @@ std::string serialize_table(const KernelTable& t) {
   w.put<double>(s.tol);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(s.method));
   w.put<std::uint32_t>(s.trim ? 1u : 0u);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(s.storage));
+  w.put<double>(t.quantisation_error());
   w.put<std::uint64_t>(s.times.size());
   w.put<std::uint64_t>(s.rx.size());
   w.put<std::uint64_t>(s.ry.size());
@@ -96,9 +102,13 @@ std::string serialize_table(const KernelTable& t) {
   for (std::size_t it = 0; it < s.times.size(); ++it) {
     w.put<std::uint64_t>(static_cast<std::uint64_t>(t.stored_rx[it]));
     w.put<double>(t.slice_error[it]);
+    if (q16) w.put<double>(t.slice_scale[it]);
   }
-  for (const auto& slice : t.values)
-    for (double v : slice) w.put<double>(v);
+  for (std::size_t it = 0; it < t.values.size(); ++it)
+    for (double v : t.values[it]) {
+      if (q16) w.put<std::int16_t>(static_cast<std::int16_t>(t.slice_scale[it] > 0.0 ? std::lround(v / t.slice_scale[it]) : 0));
+      else w.put<double>(v);
+    }
   const std::uint32_t crc = crc32(reinterpret_cast<const unsigned char*>(w.str().data()), w.str().size());
   w.put<std::uint32_t>(crc);
   return std::move(w.str());
@@ -109,9 +119,9 @@ KernelTable parse_table(const std::string& b, const std::string& src) {
     throw core::InputError(where_at(src, 0), "magic", "not a seakeep KS table file");
   std::uint32_t version;
   std::memcpy(&version, b.data() + 8, 4);
-  if (version != kTableVersion)
+  if (version != 1 && version != kTableVersion)
     throw core::InputError(where_at(src, 8), "version",
-                           "table version " + std::to_string(version) + ", this reader needs " +
+                           "table version " + std::to_string(version) + ", this reader reads 1 and " +
                                std::to_string(kTableVersion));
   std::uint32_t stored_crc;
   std::memcpy(&stored_crc, b.data() + b.size() - 4, 4);
@@ -121,6 +131,7 @@ KernelTable parse_table(const std::string& b, const std::string& src) {
   r.get<std::uint64_t>("magic");
   r.get<std::uint32_t>("version");
   KernelTable t;
+  t.version = version;
   TableSpec& s = t.spec;
   s.params.depth = r.get<double>("depth");
   s.params.alpha = r.get<double>("alpha");
@@ -130,6 +141,18 @@ KernelTable parse_table(const std::string& b, const std::string& src) {
   if (method > 2) throw core::InputError(where_at(src, r.pos()), "method", "unknown method code");
   s.method = static_cast<KernelMethod>(method);
   s.trim = r.get<std::uint32_t>("trim") != 0;
+  double stated_quantisation = 0.0;
+  if (version >= 2) {
+    const std::uint32_t storage = r.get<std::uint32_t>("storage");
+    if (storage > 1) throw core::InputError(where_at(src, r.pos() - 4), "storage", "unknown storage code");
+    s.storage = static_cast<ValueStorage>(storage);
+    stated_quantisation = r.get<double>("quantisation_error");
+    if (!(stated_quantisation >= 0.0) || !std::isfinite(stated_quantisation) ||
+        (s.storage == ValueStorage::f64 && stated_quantisation != 0.0))
+      throw core::InputError(where_at(src, r.pos() - 8), "quantisation_error", "must be finite, >= 0, and 0 for f64 storage");
+  }
+  const bool q16 = s.storage == ValueStorage::int16;
+  const std::size_t value_bytes = q16 ? 2 : 8;
   const std::uint64_t nt = r.get<std::uint64_t>("n_times");
   const std::uint64_t nx = r.get<std::uint64_t>("n_rx");
   const std::uint64_t ny = r.get<std::uint64_t>("n_ry");
@@ -152,9 +175,20 @@ KernelTable parse_table(const std::string& b, const std::string& src) {
     if (n == 0 || n > nx) throw core::InputError(src, "stored_rx", "slice extent outside the rx grid");
     t.stored_rx[it] = static_cast<int>(n);
     t.slice_error[it] = r.get<double>("slice_error");
+    if (q16) {
+      t.slice_scale.push_back(r.get<double>("slice_scale"));
+      if (!(t.slice_scale.back() >= 0.0) || !std::isfinite(t.slice_scale.back()))
+        throw core::InputError(src, "slice_scale", "must be finite and >= 0");
+    }
     total += n * ny;
   }
-  if (total * 8 != r.remaining()) throw core::InputError(src, "values", "value count does not match the grids");
+  // The stated error must be what the slice scales give (a file whose header disagrees with its
+  // own data is refused).
+  if (q16 && std::abs(t.quantisation_error() - stated_quantisation) > 1e-12 * stated_quantisation)
+    throw core::InputError(src, "quantisation_error",
+                           "header states " + core::check::number(stated_quantisation) + " but the slice scales give " +
+                               core::check::number(t.quantisation_error()));
+  if (total * value_bytes != r.remaining()) throw core::InputError(src, "values", "value count does not match the grids");
   s.threads = 0;
   try {
     s.params.validate(src.c_str());
@@ -170,7 +204,13 @@ KernelTable parse_table(const std::string& b, const std::string& src) {
   for (std::uint64_t it = 0; it < nt; ++it) {
     t.values[it].resize(static_cast<std::size_t>(t.stored_rx[it]) * ny);
     for (double& v : t.values[it]) {
-      v = r.get<double>("values");
+      if (q16) {
+        const std::int16_t q = r.get<std::int16_t>("values");
+        if (q == std::numeric_limits<std::int16_t>::min()) throw core::InputError(src, "values", "int16 value -32768 is not used");
+        v = q * t.slice_scale[it];
+      } else {
+        v = r.get<double>("values");
+      }
       if (!std::isfinite(v)) throw core::InputError(src, "values", "non-finite kernel value");
     }
   }
@@ -238,7 +278,9 @@ std::string table_to_json(const KernelTable& t) {
   std::string o = "{\n  \"format\": \"seakeep-acv-kernel-table\",\n  \"version\": " + std::to_string(kTableVersion) +
                   ",\n  \"depth\": " + json_number(s.params.depth) + ",\n  \"alpha\": " + json_number(s.params.alpha) +
                   ",\n  \"beta\": " + json_number(s.params.beta) + ",\n  \"tol\": " + json_number(s.tol) +
-                  ",\n  \"method\": \"" + to_string(s.method) + "\",\n  \"times\": " + json_array(s.times) +
+                  ",\n  \"method\": \"" + to_string(s.method) + "\",\n  \"storage\": \"" +
+                  (s.storage == ValueStorage::int16 ? "int16" : "f64") + "\",\n  \"quantisation_error\": " +
+                  json_number(t.quantisation_error()) + ",\n  \"times\": " + json_array(s.times) +
                   ",\n  \"rx\": " + json_array(s.rx) + ",\n  \"ry\": " + json_array(s.ry) +
                   ",\n  \"slice_error\": " + json_array(t.slice_error) + ",\n  \"ks\": [";
   for (std::size_t it = 0; it < s.times.size(); ++it) {
@@ -257,11 +299,14 @@ std::string table_to_json(const KernelTable& t) {
 std::string table_info(const KernelTable& t) {
   const TableSpec& s = t.spec;
   std::ostringstream o;
-  o << "seakeep KS table, format version " << kTableVersion << "\n"
+  o << "seakeep KS table, format version " << t.version << "\n"
     << "depth h = " << (s.params.deep() ? std::string("inf (deep water)") : core::check::number(s.params.depth))
     << ", alpha = " << core::check::number(s.params.alpha) << ", beta = " << core::check::number(s.params.beta) << "\n"
     << "method " << to_string(s.method) << ", requested tol " << core::check::number(s.tol)
     << ", max slice error estimate " << core::check::number(t.max_error()) << "\n"
+    << "storage " << (s.storage == ValueStorage::int16 ? "int16 (quantised), quantisation error <= " +
+                                                              core::check::number(t.quantisation_error())
+                                                        : std::string("f64")) << "\n"
     << "times: " << s.times.size() << " from " << core::check::number(s.times.front()) << " to "
     << core::check::number(s.times.back()) << "\n"
     << "rx: " << s.rx.size() << " from " << core::check::number(s.rx.front()) << " to " << core::check::number(s.rx.back()) << "\n"

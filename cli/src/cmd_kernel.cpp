@@ -2,6 +2,7 @@
 // tables and the waves of a craft on a track (acv_kernel/; issue 6, "CLI").
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -87,11 +88,25 @@ void run_eval(const EvalArgs& a) {
 
 void run_tabulate(const std::string& config, const std::string& output) {
   const ak::TableSpec spec = ak::read_table_config(config);
-  const ak::KernelTable t = ak::generate_table(spec, terminal_progress());
+  // Completed slices go to OUTPUT.partial as they finish; a rerun after an interruption picks
+  // them up (docs/acv_kernel_table.md, "Resuming").
+  const std::string journal = output + ".partial";
+  std::size_t resumed = 0;
+  const ak::KernelTable t = ak::generate_table_resumable(spec, journal, terminal_progress(), &resumed);
+  if (resumed > 0)
+    std::cerr << "seakeep kernel tabulate: resumed " << resumed << " of " << spec.times.size() << " slices from " << journal
+              << "\n";
   ak::write_table(output, t);
+  std::filesystem::remove(journal);
   if (t.max_error() > spec.tol)
     std::cerr << "seakeep: warning: largest slice error estimate " << core::check::number(t.max_error())
               << " exceeds tol " << core::check::number(spec.tol) << "\n";
+  if (spec.storage == ak::ValueStorage::int16) {
+    ak::KernelTable q = t;
+    q.quantise();
+    std::cerr << "seakeep kernel tabulate: int16 storage, quantisation error <= " << core::check::number(q.quantisation_error())
+              << "\n";
+  }
 }
 
 struct WavesArgs {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -15,6 +16,7 @@
 
 #include "seakeep/acv_kernel/kernel_table.hpp"
 #include "seakeep/acv_kernel/ks_kernel.hpp"
+#include "seakeep/acv_kernel/table_config.hpp"
 
 namespace {
 
@@ -114,4 +116,47 @@ TEST(KernelCli, TabulateInfoExportWaves) {
   EXPECT_EQ(t, 2.0);
   // History 1 with the cushion on since t = 0: zeta' = -int_0^1 KS ds (Simpson, dtau = 0.25).
   EXPECT_NEAR(z, -ak::ks_series_time_integral({1.0, 5.0, 0.5}, 0.3, 0.2, 1.0).value, 2e-3);
+}
+
+// `kernel tabulate` resumes from OUTPUT.partial: a journal holding one complete slice and a torn
+// second record (an interrupted run) is picked up, the table is byte-identical to an
+// uninterrupted run, and the journal is removed. storage = "int16" writes a quantised table whose
+// stated quantisation error `kernel info` reports.
+TEST(KernelCli, TabulateResumesAndStoresInt16) {
+  const std::string cfg = temp("resume.toml", "depth = 1.0\nalpha = 5.0\nbeta = 0.5\nmethod = \"fft\"\n"
+                                              "times = [0.5, 1.0, 1.5]\nrx = { start = 0.0, stop = 4.0, step = 0.1 }\n"
+                                              "ry = { start = 0.0, stop = 1.0, step = 0.1 }\n");
+  const std::string fresh = temp("fresh.kst"), resumed = temp("resumed.kst");
+  ASSERT_EQ(run("kernel tabulate " + cfg + " -o " + fresh).status, 0);
+  EXPECT_FALSE(std::filesystem::exists(fresh + ".partial"));
+  const ak::TableSpec spec = ak::read_table_config(cfg);
+  std::filesystem::remove(resumed + ".partial");
+  ak::generate_table_resumable(spec, resumed + ".partial");
+  const auto records = ak::open_journal(spec, resumed + ".partial");
+  ASSERT_EQ(records.size(), 3u);
+  std::size_t size = std::filesystem::file_size(resumed + ".partial");
+  for (std::size_t i = 1; i < records.size(); ++i) size -= 28 + 8 * records[i].values.size();
+  std::filesystem::resize_file(resumed + ".partial", size + 40);  // slice 1 complete, the next torn
+  const CliRun r = run("kernel tabulate " + cfg + " -o " + resumed);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("resumed 1 of 3 slices"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(resumed + ".partial"));
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(slurp(resumed), slurp(fresh));
+
+  const std::string cfg16 = temp("int16.toml", slurp(cfg) + "storage = \"int16\"\n");
+  const std::string q = temp("q.kst");
+  ASSERT_EQ(run("kernel tabulate " + cfg16 + " -o " + q).status, 0);
+  const CliRun info = run("kernel info " + q);
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("storage int16 (quantised), quantisation error <= "), std::string::npos) << info.out;
+  EXPECT_LT(std::filesystem::file_size(q), std::filesystem::file_size(fresh) / 3);
+  const ak::KernelTable a = ak::read_table(fresh), b = ak::read_table(q);
+  for (std::size_t it = 0; it < a.values.size(); ++it)
+    for (std::size_t i = 0; i < a.values[it].size(); ++i)
+      ASSERT_LE(std::abs(a.values[it][i] - b.values[it][i]), b.quantisation_error() * (1 + 1e-12));
+  EXPECT_EQ(run("kernel tabulate " + temp("bad16.toml", slurp(cfg) + "storage = \"int8\"\n") + " -o " + q).status, 2);
 }

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <unistd.h>
 
 #include "seakeep/acv_kernel/kernel_table.hpp"
 #include "seakeep/core/error.hpp"
@@ -34,6 +36,15 @@ const ak::KernelTable& small_table() {
   return t;
 }
 }  // namespace
+
+// Rewrites the CRC-32 trailer after an edit (to reach the checks behind the checksum).
+std::string with_crc(std::string b) {
+  const std::uint32_t c = ak::crc32(reinterpret_cast<const unsigned char*>(b.data()), b.size() - 4);
+  std::memcpy(&b[b.size() - 4], &c, 4);
+  return b;
+}
+// Header offsets of version 2: magic 8, version 4, depth alpha beta tol 32, method trim 8.
+constexpr std::size_t kStorageOffset = 52;
 
 // CRC-32 check value of "123456789" is 0xCBF43926 (IEEE 802.3 / zlib).
 TEST(KernelTable, Crc32CheckValue) {
@@ -88,9 +99,9 @@ TEST(KernelTable, FileRoundTripAndRefusals) {
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x01;
   EXPECT_EQ(field_of([&] { ak::parse_table(flipped, "flip"); }), "checksum");
-  std::string v2 = bytes;
-  v2[8] = 2;
-  EXPECT_EQ(field_of([&] { ak::parse_table(v2, "v2"); }), "version");
+  std::string v3 = bytes;
+  v3[8] = 3;
+  EXPECT_EQ(field_of([&] { ak::parse_table(v3, "v3"); }), "version");
   EXPECT_EQ(field_of([&] { ak::parse_table("not a table", "junk"); }), "magic");
 }
 
@@ -117,4 +128,103 @@ TEST(KernelTable, InterpolationErrorAtSpacing01) {
   EXPECT_DOUBLE_EQ(ak::interpolate(t, 1, 0.5, 0.2), t.at(1, 5, 2));
   EXPECT_DOUBLE_EQ(ak::interpolate(t, 1, -0.5, -0.2), t.at(1, 5, 2));
   EXPECT_EQ(ak::interpolate(t, 1, 26.0, 0.0), 0.0);
+}
+
+// int16 storage (issue 6: "16-bit quantised values with the stated quantisation error"): every
+// value within scale / 2 = max|KS| / 65534 of the f64 table, the stated error in the header,
+// a file about 4 x smaller, a bitwise round trip; a header whose stated error disagrees with its
+// slice scales, an unknown storage code, and f64 storage with a nonzero stated error are refused;
+// version 1 files (f64, no storage fields) are still read.
+TEST(KernelTable, Int16StorageStatesItsQuantisationError) {
+  const ak::KernelTable& t = small_table();
+  ak::KernelTable q = t;
+  q.spec.storage = ak::ValueStorage::int16;
+  const std::string bytes = ak::serialize_table(q);
+  const ak::KernelTable back = ak::parse_table(bytes, "q16");
+  ASSERT_EQ(back.spec.storage, ak::ValueStorage::int16);
+  double max_ks = 0.0, worst = 0.0;
+  for (std::size_t it = 0; it < t.values.size(); ++it)
+    for (std::size_t i = 0; i < t.values[it].size(); ++i) {
+      max_ks = std::max(max_ks, std::abs(t.values[it][i]));
+      worst = std::max(worst, std::abs(back.values[it][i] - t.values[it][i]));
+      ASSERT_LE(std::abs(back.values[it][i] - t.values[it][i]), 0.5 * back.slice_scale[it] * (1 + 1e-12));
+    }
+  EXPECT_LE(worst, back.quantisation_error() * (1 + 1e-12));
+  EXPECT_NEAR(back.quantisation_error(), max_ks / 65534.0, 1e-12 * max_ks);
+  double stated;
+  std::memcpy(&stated, bytes.data() + kStorageOffset + 4, 8);
+  EXPECT_EQ(stated, back.quantisation_error());
+  std::printf("int16 storage: quantisation error %.3e (max |KS| %.3f), file %zu bytes vs %zu (f64)\n", worst, max_ks,
+              bytes.size(), ak::serialize_table(t).size());
+  EXPECT_LT(bytes.size(), ak::serialize_table(t).size() / 3);
+  EXPECT_EQ(ak::serialize_table(back), bytes);
+
+  auto field_of = [](const std::string& b) {
+    try {
+      ak::parse_table(b, "edited");
+    } catch (const seakeep::core::InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  std::string lie = bytes;
+  const double half = 0.5 * stated;
+  std::memcpy(&lie[kStorageOffset + 4], &half, 8);
+  EXPECT_EQ(field_of(with_crc(lie)), "quantisation_error");
+  std::string code = bytes;
+  code[kStorageOffset] = 7;
+  EXPECT_EQ(field_of(with_crc(code)), "storage");
+  std::string f64 = ak::serialize_table(t);
+  std::memcpy(&f64[kStorageOffset + 4], &half, 8);
+  EXPECT_EQ(field_of(with_crc(f64)), "quantisation_error");
+
+  // Version 1: the same bytes without the storage code and stated error.
+  std::string v1 = ak::serialize_table(t);
+  v1.erase(kStorageOffset, 12);
+  v1[8] = 1;
+  const ak::KernelTable old = ak::parse_table(with_crc(v1), "v1");
+  EXPECT_EQ(old.spec.storage, ak::ValueStorage::f64);
+  EXPECT_EQ(old.values, t.values);
+}
+
+// Resumable tabulation: an interrupted run leaves its completed slices in the journal (here: the
+// journal of a full run cut in the middle of its third record, as a crash mid-write leaves it);
+// the rerun takes the two complete slices, recomputes the rest, and the table equals an
+// uninterrupted run bit for bit. A journal of another configuration is refused.
+TEST(KernelTable, ResumesFromAPartialJournal) {
+  ak::TableSpec s = small_spec();
+  s.times = {0.5, 1.0, 1.5, 2.0};
+  s.threads = 2;
+  const auto dir = std::filesystem::temp_directory_path() / ("seakeep_acv_journal_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string journal = (dir / "t.kst.partial").string();
+  std::filesystem::remove(journal);
+  std::size_t resumed = 99;
+  const ak::KernelTable full = ak::generate_table_resumable(s, journal, {}, &resumed);
+  EXPECT_EQ(resumed, 0u);
+  EXPECT_EQ(ak::serialize_table(full), ak::serialize_table(ak::generate_table(s)));
+  // Cut the journal inside its third slice record.
+  const auto records = ak::open_journal(s, journal);
+  ASSERT_EQ(records.size(), 4u);
+  std::ifstream in(journal, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::size_t header = bytes.size();
+  for (const auto& r : records) header -= 28 + 8 * r.values.size();
+  const std::size_t cut = header + 28 + 8 * records[0].values.size() + 28 + 8 * records[1].values.size() + 100;
+  std::filesystem::resize_file(journal, cut);
+  const ak::KernelTable again = ak::generate_table_resumable(s, journal, {}, &resumed);
+  EXPECT_EQ(resumed, 2u);
+  EXPECT_EQ(ak::serialize_table(again), ak::serialize_table(full));
+  EXPECT_EQ(ak::open_journal(s, journal).size(), 4u);  // the torn record was dropped, the rest appended
+
+  ak::TableSpec other = s;
+  other.tol = 1e-6;
+  try {
+    ak::generate_table_resumable(other, journal);
+    ADD_FAILURE() << "a journal of another configuration was accepted";
+  } catch (const seakeep::core::InputError& e) {
+    EXPECT_EQ(e.field(), "configuration");
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -12,7 +12,14 @@
 
 namespace seakeep::acv_kernel {
 
-inline constexpr std::uint32_t kTableVersion = 1;
+// Version 2 added the value storage (f64 or int16 quantised) and its stated error; version 1
+// files (always f64) are still read.
+inline constexpr std::uint32_t kTableVersion = 2;
+
+// How values are stored in the file: 64-bit floats, or 16-bit integers q with value = q * scale,
+// scale = max |KS| of the slice / 32767, so every value is within scale / 2 of the computed one
+// (the report's storage idea; 4 x smaller files).
+enum class ValueStorage : std::uint32_t { f64 = 0, int16 = 1 };
 
 struct TableSpec {
   KernelParams params;
@@ -23,6 +30,7 @@ struct TableSpec {
   KernelMethod method = KernelMethod::fft;  // fft needs uniform grids starting at 0
   bool trim = true;           // store only the disturbed region of each slice (finite depth)
   int threads = 0;            // 0: hardware concurrency
+  ValueStorage storage = ValueStorage::f64;
   void validate(const std::string& where) const;
 };
 
@@ -33,9 +41,15 @@ struct KernelTable {
   std::vector<int> stored_rx;
   std::vector<double> slice_error;
   std::vector<std::vector<double>> values;  // values[it][iy * stored_rx[it] + ix]
+  // int16 storage: quantisation step of each slice (empty until quantise() or reading).
+  std::vector<double> slice_scale;
+  std::uint32_t version = kTableVersion;  // of the file it was read from (written: always the current)
 
   double at(std::size_t it, std::size_t ix, std::size_t iy) const;
-  double max_error() const;
+  double max_error() const;                 // largest slice error of the kernel evaluation
+  double quantisation_error() const;        // largest |stored - computed| from int16 storage (0 for f64)
+  // Rounds the values to what int16 storage keeps (serialize_table does it on the copy it writes).
+  void quantise();
 };
 
 // Disturbed radius of a slice (THEORY 2 and TABKS RD = sqrt(h) t): front sqrt(h) t + patch +
@@ -48,7 +62,29 @@ double disturbed_radius(const KernelParams& p, double t, double tol);
 KernelTable generate_table(const TableSpec& spec,
                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-// Binary file: magic, version, every parameter, grids, per-slice error, values, CRC-32.
+// Resumable generation (`seakeep kernel tabulate`): every slice is appended to the journal
+// `journal_path` when it completes (docs/acv_kernel_table.md, "Resuming"); a journal left by an
+// interrupted run of the same configuration is read first and its complete slices are not
+// recomputed (a torn last record is dropped). A journal of another configuration is refused
+// (InputError, field "configuration"). The result equals generate_table's bit for bit; the caller
+// removes the journal once the table is written. *resumed = slices taken from the journal.
+KernelTable generate_table_resumable(const TableSpec& spec, const std::string& journal_path,
+                                     const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                     std::size_t* resumed = nullptr);
+
+// One completed slice as the journal holds it.
+struct Slice {
+  std::size_t index = 0;
+  double error = 0.0;
+  std::vector<double> values;
+};
+// Reads the journal (creating it with its header if absent) and returns its complete slices;
+// truncates a torn tail. Appends one slice record (flushed).
+std::vector<Slice> open_journal(const TableSpec& spec, const std::string& path);
+void append_journal(const std::string& path, std::size_t index, const std::vector<double>& values, double error);
+
+// Binary file: magic, version, every parameter, storage and its stated quantisation error, grids,
+// per-slice error (and scale), values, CRC-32. int16 tables are quantised on writing.
 std::string serialize_table(const KernelTable& t);
 KernelTable parse_table(const std::string& bytes, const std::string& source);
 void write_table(const std::string& path, const KernelTable& t);
