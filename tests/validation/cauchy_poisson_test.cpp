@@ -51,13 +51,15 @@ TEST(CauchyPoisson, StationaryPhasePacketPeakWithinTwoPercentBeyondTenRadii) {
   // eq. 52's leading-order phase error makes the pointwise difference decay like R0 / r:
   // halving from r/R0 = 10 to 20 (measured 25 % and 13 % of the peak; 3 % at r/R0 = 80).
   EXPECT_NEAR((a.worst / a.peak_exact) / (b.worst / b.peak_exact), 2.0, 0.3);
-  // second-order stationary phase: error O((R0/r)^2), within 2 % of the peak from r/R0 = 20
+  // Second-order stationary phase on the two crater-rim waves (explosion.hpp): measured 3.58 % of
+  // the peak at r/R0 = 10 and 0.27 % at 20 (the plain second order about k r - omega t, with
+  // J3(kR0) as the amplitude, gave 7.5 % and 1.4 %).
   std::printf("second-order stationary phase, pointwise worst: r/R0 = 10: %.2f %%, r/R0 = 20: %.2f %% of peak\n",
               100 * a.worst_second_order / a.peak_exact, 100 * b.worst_second_order / b.peak_exact);
-  EXPECT_LT(b.worst_second_order / b.peak_exact, 0.02);
-  EXPECT_LT(a.worst_second_order / a.peak_exact, 0.10);
-  // faster than the first order's R0/r (ratio 2): measured 5.6 here, 4.0 over the whole main lobe
-  EXPECT_GT((a.worst_second_order / a.peak_exact) / (b.worst_second_order / b.peak_exact), 3.0);
+  EXPECT_LT(b.worst_second_order / b.peak_exact, 0.005);
+  EXPECT_LT(a.worst_second_order / a.peak_exact, 0.05);
+  // faster than (R0/r)^2 (the residual is of third order)
+  EXPECT_GT((a.worst_second_order / a.peak_exact) / (b.worst_second_order / b.peak_exact), 8.0);
   // the peak itself is eta0 R0 sqrt(2) J3max / r (eq. 54)
   EXPECT_NEAR(a.peak_exact / (std::sqrt(2.0) * sw::j3_first_maximum_value() / 10.0), 1.0, 0.02);
 }
@@ -75,8 +77,10 @@ TEST(CauchyPoisson, FiniteDepthFarFieldAgreesWithTheExactFieldAtIntermediateDept
   // d = 0.5 R0 (k_max d = 2.1: intermediate depth at the main packet)
   const sw::Crater c{1.0, 1.0};
   const auto a = compare(c, 20.0, 0.5);
-  std::printf("d = 0.5 R0, r/R0 = 20: packet peak exact %.6f, stationary phase %.6f\n", a.peak_exact, a.peak_far);
+  std::printf("d = 0.5 R0, r/R0 = 20: packet peak exact %.6f, stationary phase %.6f; second order pointwise %.2f %%\n",
+              a.peak_exact, a.peak_far, 100 * a.worst_second_order / a.peak_exact);
   EXPECT_NEAR(a.peak_far / a.peak_exact, 1.0, 0.02);
+  EXPECT_LT(a.worst_second_order / a.peak_exact, 0.02);
   // No waves ahead of the shallow-water speed sqrt(g d) in the far field.
   EXPECT_EQ(sw::far_field_elevation(c, 20.0, 20.0 / std::sqrt(g * 0.5) * 0.99, 0.5), 0.0);
 }

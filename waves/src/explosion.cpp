@@ -5,6 +5,7 @@
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/bessel.hpp>
 #include <boost/math/special_functions/bessel_prime.hpp>
+#include <boost/math/special_functions/hankel.hpp>
 #include <cmath>
 
 #include "seakeep/core/constants.hpp"
@@ -211,36 +212,48 @@ double far_field_elevation(const Crater& c, double r, double t, double depth, do
 }
 
 double far_field_elevation_second_order(const Crater& c, double r, double t, double depth, double g) {
-  const LocalWave w = far_field_local_wave(c, r, t, depth, g);
-  if (!w.exists) return 0.0;
+  core::check::positive(c.radius, "crater radius");
+  core::check::positive(r, "r");
+  if (!(t > 0.0) || !(r > c.radius)) return 0.0;
   using Complex = std::complex<double>;
-  const double k0 = w.wavenumber, r0 = c.radius;
-  // B(k) = J3(k R0) sqrt(2/(pi k r)) (1 - i/(8 k r)) e^{-i pi/4}
-  auto b = [&](double k) {
-    return boost::math::cyl_bessel_j(3, k * r0) * std::sqrt(2.0 / (kPi * k * r)) * Complex(1.0, -1.0 / (8.0 * k * r)) *
-           std::polar(1.0, -0.25 * kPi);
-  };
+  const double r0 = c.radius;
   auto omega = [&](double k) { return core::omega_from_wavenumber(k, depth, g); };
-  const double h = 1e-3 * k0;
-  const Complex bm = b(k0 - h), b0 = b(k0), bp = b(k0 + h);
-  const Complex b1 = (bp - bm) / (2.0 * h), b2 = (bp - 2.0 * b0 + bm) / (h * h);
-  double psi2, psi3, psi4;
-  if (deep(depth)) {  // omega = sqrt(g k): derivatives in closed form
-    const double sg = std::sqrt(g);
-    psi2 = 0.25 * sg * std::pow(k0, -1.5) * t;
-    psi3 = -0.375 * sg * std::pow(k0, -2.5) * t;
-    psi4 = 0.9375 * sg * std::pow(k0, -3.5) * t;
-  } else {
-    const double hh = 1e-2 * k0;
-    const double o[5] = {omega(k0 - 2 * hh), omega(k0 - hh), omega(k0), omega(k0 + hh), omega(k0 + 2 * hh)};
-    psi2 = -t * (o[3] - 2 * o[2] + o[1]) / (hh * hh);
-    psi3 = -t * (o[4] - 2 * o[3] + 2 * o[1] - o[0]) / (2 * hh * hh * hh);
-    psi4 = -t * (o[4] - 4 * o[3] + 6 * o[2] - 4 * o[1] + o[0]) / (hh * hh * hh * hh);
+  // The stationary part of J3(kR0) J0(kr) cos(omega t) is sum_s (1/4) Re{B_s(k) e^{i(k r_s - omega t)}},
+  // r_s = r + s R0, B_s = H0^(1)(kr) e^{-ikr} H3^(s)(kR0) e^{-i s k R0} (H^(+) = H^(1), H^(-) = H^(2)):
+  // one wave from each crater rim, each with a slowly varying amplitude.
+  double total = 0.0;
+  for (int s : {+1, -1}) {
+    const double rs = r + s * r0;
+    const LocalWave w = far_field_local_wave(c, rs, t, depth, g);  // its stationary wavenumber
+    if (!w.exists) continue;
+    const double k0 = w.wavenumber;
+    auto b = [&](double k) {
+      const Complex h0 = boost::math::cyl_hankel_1(0, k * r) * std::polar(1.0, -k * r);
+      const Complex h3 = (s > 0 ? boost::math::cyl_hankel_1(3, k * r0) : boost::math::cyl_hankel_2(3, k * r0)) *
+                         std::polar(1.0, -s * k * r0);
+      return h0 * h3;
+    };
+    const double h = 1e-3 * k0;
+    const Complex bm = b(k0 - h), b0 = b(k0), bp = b(k0 + h);
+    const Complex b1 = (bp - bm) / (2.0 * h), b2 = (bp - 2.0 * b0 + bm) / (h * h);
+    double psi2, psi3, psi4;
+    if (deep(depth)) {  // omega = sqrt(g k): derivatives in closed form
+      const double sg = std::sqrt(g);
+      psi2 = 0.25 * sg * std::pow(k0, -1.5) * t;
+      psi3 = -0.375 * sg * std::pow(k0, -2.5) * t;
+      psi4 = 0.9375 * sg * std::pow(k0, -3.5) * t;
+    } else {
+      const double hh = 1e-2 * k0;
+      const double o[5] = {omega(k0 - 2 * hh), omega(k0 - hh), omega(k0), omega(k0 + hh), omega(k0 + 2 * hh)};
+      psi2 = -t * (o[3] - 2 * o[2] + o[1]) / (hh * hh);
+      psi3 = -t * (o[4] - 2 * o[3] + 2 * o[1] - o[0]) / (2 * hh * hh * hh);
+      psi4 = -t * (o[4] - 4 * o[3] + 6 * o[2] - 4 * o[1] + o[0]) / (hh * hh * hh * hh);
+    }
+    const Complex bracket = b0 + Complex(0.0, 1.0 / psi2) * (0.5 * b2 - b1 * psi3 / (2.0 * psi2) - b0 * psi4 / (8.0 * psi2) +
+                                                            5.0 * b0 * psi3 * psi3 / (24.0 * psi2 * psi2));
+    total += 0.25 * (std::polar(std::sqrt(2.0 * kPi / psi2), k0 * rs - omega(k0) * t + 0.25 * kPi) * bracket).real();
   }
-  const Complex bracket = b0 + Complex(0.0, 1.0 / psi2) * (0.5 * b2 - b1 * psi3 / (2.0 * psi2) - b0 * psi4 / (8.0 * psi2) +
-                                                          5.0 * b0 * psi3 * psi3 / (24.0 * psi2 * psi2));
-  const Complex value = std::polar(std::sqrt(2.0 * kPi / psi2), w.phase + 0.25 * kPi) * bracket;
-  return -c.height * r0 * 0.5 * value.real();
+  return -c.height * r0 * total;
 }
 
 double exact_elevation(const Crater& c, double r, double t, double depth, double g) {

@@ -87,11 +87,15 @@ MaximumWave maximum_wave(const ExplosionSource& source, double range);
 // V(k) = r/t; 0 ahead of the fastest waves (r/t >= sqrt(g d)). Any depth.
 double far_field_elevation(const Crater& crater, double r, double t,
                            double depth = std::numeric_limits<double>::infinity(), double g = 9.80665);
-// Second-order stationary phase: the next term of the asymptotic expansion of
-// integral B(k) exp(i psi(k)) dk about the stationary point (Bleistein & Handelsman 1975, eq. 6.1.27
-// form: B0 + (i/psi2)(B2/2 - B1 psi3/(2 psi2) - B0 psi4/(8 psi2) + 5 B0 psi3^2/(24 psi2^2))), with
-// psi = k r - omega t and the J0 asymptotic form to O(1/(k r)); derivatives by central differences.
-// Reduces the pointwise error of eq. 52 from O(R0/r) to O((R0/r)^2) (tests/validation).
+// Second-order stationary phase with the source spectrum split into its two crater-rim waves:
+// J3(kR0) J0(kr) = sum_s (1/4) Re{B_s e^{i k (r + s R0)}} + non-stationary terms, B_s =
+// H0^(1)(kr) e^{-ikr} H3^(s)(kR0) e^{-iskR0} (s = +-1, H^(+1) = H^(1), H^(-1) = H^(2)), slowly varying;
+// each rim term by the next order of the expansion of integral B exp(i psi) dk about its
+// stationary point cg = (r + s R0)/t (Bleistein & Handelsman 1975, eq. 6.1.27 form:
+// B0 + (i/psi2)(B2/2 - B1 psi3/(2 psi2) - B0 psi4/(8 psi2) + 5 B0 psi3^2/(24 psi2^2))); B
+// derivatives by central differences. eq. 52 treats J3(kR0) as the slowly varying amplitude
+// although it oscillates on the same k scale as the phase; its pointwise error is O(k R0^2 / r)
+// (docs/waves.md). 0 for r <= R0.
 double far_field_elevation_second_order(const Crater& crater, double r, double t,
                                         double depth = std::numeric_limits<double>::infinity(),
                                         double g = 9.80665);
