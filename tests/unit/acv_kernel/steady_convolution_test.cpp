@@ -59,7 +59,9 @@ TEST(SteadyConvolution, RealTimeSettingsAgainstSteady) {
       const double steady = ak::steady_elevation(p, f, x, 0.0);
       const double real_time = steady_convolution(p, f, 6.0, 0.25, x, 0.0);
       const double fine = steady_convolution(p, f, 6.0, 0.0625, x, 0.0);
-      if (x == 0.0) EXPECT_NEAR(real_time / steady, 1.0, 0.3) << f;
+      if (x == 0.0) {
+        EXPECT_NEAR(real_time / steady, 1.0, 0.3) << f;
+      }
       std::printf("F %.1f x %+.0f: steady %.5f, history 6 step 0.25 %.5f (%+.1f %%), step 0.0625 %.5f (%+.1f %%)\n", f, x,
                   steady, real_time, 100.0 * (real_time / steady - 1.0), fine, 100.0 * (fine / steady - 1.0));
     }
