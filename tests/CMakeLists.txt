@@ -42,7 +42,10 @@ seakeep_test(strip_theory_tests
 seakeep_test(acv_kernel_tests
   SOURCES unit/acv_kernel/special_functions_test.cpp unit/acv_kernel/ks_physics_test.cpp
           unit/acv_kernel/kernel_table_test.cpp unit/acv_kernel/vehicle_waves_test.cpp
-          unit/acv_kernel/steady_motion_test.cpp
+  LIBS seakeep::acv_kernel)
+# Steady motion: closed field and the eps -> 0 limit of the fading memory (~8 s on its own)
+seakeep_test(acv_kernel_steady_tests
+  SOURCES unit/acv_kernel/steady_motion_test.cpp
   LIBS seakeep::acv_kernel)
 # Three-method agreement (issue 6 acceptance): ~4 CPU minutes, one CTest case per (h, alpha).
 seakeep_test(acv_kernel_acceptance_tests
