@@ -161,7 +161,7 @@ void run_timeseries(const TimeseriesArgs& a, const CLI::App& cmd) {
                                                waves::SynthesisMethod::Direct, {{0.0, 0.0}})
                        .values;
         const std::size_t d = ++done;
-        if (id == 0 && progress) progress(d, chunks);
+        if (id == 0 && progress && d < chunks) progress(d, chunks);
       }
     } catch (...) {
       errors[id] = std::current_exception();
