@@ -47,9 +47,13 @@ seakeep_test(acv_kernel_tests
   SOURCES unit/acv_kernel/special_functions_test.cpp unit/acv_kernel/ks_physics_test.cpp
           unit/acv_kernel/kernel_table_test.cpp unit/acv_kernel/vehicle_waves_test.cpp
   LIBS seakeep::acv_kernel)
+# Steady motion: closed field and the eps -> 0 limit of the fading memory (~8 s on its own)
+seakeep_test(acv_kernel_steady_tests
+  SOURCES unit/acv_kernel/steady_motion_test.cpp
+  LIBS seakeep::acv_kernel)
 # Three-method agreement (issue 6 acceptance): ~4 CPU minutes, one CTest case per (h, alpha).
 seakeep_test(acv_kernel_acceptance_tests
-  SOURCES unit/acv_kernel/ks_methods_test.cpp
+  SOURCES unit/acv_kernel/ks_methods_test.cpp unit/acv_kernel/steady_convolution_test.cpp
   LIBS seakeep::acv_kernel
   LABELS slow)
 
@@ -63,13 +67,13 @@ seakeep_test(waves_validation_tests
   LIBS seakeep::waves)
 find_package(nlohmann_json 3.11 REQUIRED)
 seakeep_test(waves_cli_tests
-  SOURCES regression/waves_cli_test.cpp
+  SOURCES regression/waves_cli_test.cpp regression/timeseries_cli_test.cpp
   LIBS seakeep::core nlohmann_json::nlohmann_json)
 add_dependencies(waves_cli_tests seakeep)
 
 seakeep_test(kernel_cli_tests
   SOURCES regression/kernel_cli_test.cpp
-  LIBS seakeep::acv_kernel)
+  LIBS seakeep::acv_kernel seakeep::acv_kernel_config)
 add_dependencies(kernel_cli_tests seakeep)
 
 # hullgen meshes (issue 3, mesh half): STL/OBJ/OFF reading and checks, slicing, mesh hydrostatics, export

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "output.hpp"
+#include "progress.hpp"
 #include "rao_job.hpp"
 
 namespace seakeep::cli {
@@ -24,7 +24,7 @@ void register_rao(CLI::App& app, Action& action) {
       RaoProgress progress;
       if (stderr_is_terminal())
         progress = [](int done, int total, const char* phase) {
-          progress_bar(static_cast<std::size_t>(done), static_cast<std::size_t>(total), phase);
+          progress_bar(static_cast<std::size_t>(done), static_cast<std::size_t>(total), std::string("seakeep rao: ") + phase);
         };
       const RaoOutputs outputs = run_rao_case(c, args->threads, progress);
       for (const auto& w : outputs.warnings) std::cerr << "seakeep: warning: " << w << "\n";

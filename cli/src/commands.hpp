@@ -19,5 +19,6 @@ void register_hull(CLI::App& app, Action& action);
 void register_hull_fair(CLI::App& hull, Action& action);  // `hull fair`, called by register_hull
 void register_waves(CLI::App& app, Action& action);
 void register_kernel(CLI::App& app, Action& action);
+void register_timeseries(CLI::App& app, Action& action);
 
 }  // namespace seakeep::cli
