@@ -28,6 +28,7 @@ add_subdirectory(strip)
 add_subdirectory(acv_kernel)
 add_subdirectory(waves)
 add_subdirectory(hullgen)
+add_subdirectory(compare)
 add_subdirectory(cli)
 
 if(SEAKEEP_BUILD_TESTS)

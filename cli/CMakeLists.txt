@@ -18,8 +18,9 @@ add_executable(seakeep
   src/cmd_rao.cpp
   src/cmd_section2d.cpp
   src/cmd_waves.cpp
-  src/cmd_kernel.cpp)
+  src/cmd_kernel.cpp
+  src/cmd_compare.cpp)
 find_package(nlohmann_json 3.11 REQUIRED)
 target_link_libraries(seakeep PRIVATE seakeep::cli_lib CLI11::CLI11 seakeep::waves nlohmann_json::nlohmann_json)
-target_link_libraries(seakeep PRIVATE seakeep::acv_kernel_config seakeep::acv_kernel)
+target_link_libraries(seakeep PRIVATE seakeep::acv_kernel_config seakeep::acv_kernel seakeep::compare)
 seakeep_target_options(seakeep)

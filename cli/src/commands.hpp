@@ -18,5 +18,6 @@ void register_rao(CLI::App& app, Action& action);
 void register_hull(CLI::App& app, Action& action);
 void register_waves(CLI::App& app, Action& action);
 void register_kernel(CLI::App& app, Action& action);
+void register_compare(CLI::App& app, Action& action);
 
 }  // namespace seakeep::cli

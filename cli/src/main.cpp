@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   seakeep::cli::register_hull(app, action);
   seakeep::cli::register_waves(app, action);
   seakeep::cli::register_kernel(app, action);
+  seakeep::cli::register_compare(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -244,7 +244,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
         "(strip theory)\",\n";
   js << "  \"draft\": " << json_number(position.draft) << ",\n  \"trim_deg\": " << json_number(degrees(position.trim))
      << ",\n  \"x_ref\": " << json_number(x_ref) << ",\n  \"x_g\": " << json_number(x_g) << ",\n  \"kg\": "
-     << json_number(c.kg) << ",\n";
+     << json_number(c.kg) << ",\n  \"rho\": " << json_number(c.rho) << ",\n  \"g\": " << json_number(c.g) << ",\n";
   const std::pair<const char*, double> fields[] = {
       {"volume", hydro.volume}, {"displacement", hydro.displacement}, {"lcb", hydro.lcb}, {"kb", hydro.kb},
       {"vcb", hydro.vcb}, {"waterplane_area", hydro.waterplane_area}, {"lcf", hydro.lcf}, {"bmt", hydro.bmt},

@@ -1,0 +1,146 @@
+#include "plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <plplot.h>
+#include <vector>
+
+namespace seakeep::compare::detail {
+
+namespace {
+
+enum Colour : PLINT { kWhite = 0, kBlack = 1, kBlue = 2, kRed = 3, kGrey = 4 };
+
+struct Range {
+  double lo, hi;
+};
+
+// Abscissa range: the measured points widened by half their span each side (a fifth of the
+// value for a single point), within the prediction's range.
+Range x_range(const AlignedCurve& c) {
+  double lo = c.points.front().x, hi = lo;
+  for (const auto& p : c.points) {
+    lo = std::min(lo, p.x);
+    hi = std::max(hi, p.x);
+  }
+  const double pad = hi > lo ? 0.5 * (hi - lo) : 0.2 * std::abs(lo);
+  const auto [cmin, cmax] = std::minmax_element(c.curve_x.begin(), c.curve_x.end());
+  lo = std::max(lo - pad, std::min(*cmin, lo));
+  hi = std::min(hi + pad, std::max(*cmax, hi));
+  if (!(hi > lo)) hi = lo + 1.0;
+  return {lo, hi};
+}
+
+Range y_range(const std::vector<double>& xs, const std::vector<double>& ys, Range x, const std::vector<double>& extra) {
+  double lo = 0.0, hi = 0.0;
+  for (std::size_t k = 0; k < xs.size(); ++k)
+    if (xs[k] >= x.lo && xs[k] <= x.hi) {
+      lo = std::min(lo, ys[k]);
+      hi = std::max(hi, ys[k]);
+    }
+  for (double v : extra) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(hi > lo)) hi = lo + 1.0;
+  const double pad = 0.08 * (hi - lo);
+  return {lo < 0.0 ? lo - pad : 0.0, hi + pad};
+}
+
+// The prediction inside the window, ordered by x, split where the (wrapped) phase jumps.
+void draw_line(const std::vector<double>& xs, const std::vector<double>& ys, bool phase) {
+  std::vector<std::size_t> order(xs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+  std::vector<PLFLT> x, y;
+  auto flush = [&] {
+    if (x.size() >= 2) plline(static_cast<PLINT>(x.size()), x.data(), y.data());
+    x.clear();
+    y.clear();
+  };
+  for (std::size_t k : order) {
+    if (phase && !y.empty() && std::abs(ys[k] - y.back()) > 180.0) flush();
+    x.push_back(xs[k]);
+    y.push_back(ys[k]);
+  }
+  flush();
+}
+
+void legend() {
+  PLFLT w = 0, h = 0;
+  const PLINT opts[2] = {PL_LEGEND_LINE, PL_LEGEND_SYMBOL};
+  const char* text[2] = {"seakeep (predicted)", "measured"};
+  const PLINT text_colours[2] = {kBlack, kBlack}, line_colours[2] = {kBlue, kBlue}, styles[2] = {1, 1};
+  const PLFLT widths[2] = {2.0, 1.0}, symbol_scales[2] = {1.0, 1.2};
+  const PLINT symbol_colours[2] = {kRed, kRed}, symbol_numbers[2] = {1, 1};
+  const char* symbols[2] = {"", "●"};
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE,
+           0.02, 0.03, 0.08, kWhite, kBlack, 1, 0, 0, 2, opts, 1.0, 0.85, 2.0, 0.0, text_colours, text, nullptr, nullptr,
+           nullptr, nullptr, line_colours, styles, widths, symbol_colours, symbol_scales, symbol_numbers, symbols);
+}
+
+void panel(const AlignedCurve& c, Range xr, bool phase, double ymin_vp, double ymax_vp, bool with_x_label) {
+  std::vector<double> measured, mx;
+  for (const auto& p : c.points) {
+    const std::optional<double> v = phase ? p.measured_phase : std::optional<double>(p.measured);
+    if (!v) continue;
+    measured.push_back(*v);
+    mx.push_back(p.x);
+  }
+  const std::vector<double>& ys = phase ? c.curve_phase : c.curve_y;
+  const Range yr = phase ? Range{-180.0, 180.0} : y_range(c.curve_x, ys, xr, measured);
+  plvpor(0.11, 0.96, ymin_vp, ymax_vp);
+  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+  plcol0(kGrey);
+  plwidth(0.5);
+  plbox("g", 0.0, 0, "g", phase ? 90.0 : 0.0, 0);
+  plcol0(kBlack);
+  plwidth(1.0);
+  plbox("bcnst", 0.0, 0, "bcnstv", phase ? 90.0 : 0.0, 0);
+  pllab(with_x_label ? c.x_label.c_str() : "", phase ? "phase lead [deg]" : c.y_label.c_str(), "");
+  plcol0(kBlue);
+  plwidth(2.0);
+  draw_line(c.curve_x, ys, phase);
+  plwidth(1.0);
+  plcol0(kRed);
+  if (!mx.empty()) plstring(static_cast<PLINT>(mx.size()), mx.data(), measured.data(), "●");
+  plcol0(kBlack);
+  if (!phase) legend();
+}
+
+void render(const AlignedCurve& c, const std::string& title, const std::string& device, const std::string& file) {
+  PLINT stream = 0;
+  plmkstrm(&stream);
+  plsdev(device.c_str());
+  plsfnam(file.c_str());
+  const PLINT height = c.has_phase ? 900 : 620;
+  plspage(0.0, 0.0, 900, height, 0, 0);
+  plscol0(kWhite, 255, 255, 255);
+  plscol0(kBlack, 0, 0, 0);
+  plscol0(kBlue, 31, 90, 180);
+  plscol0(kRed, 200, 30, 30);
+  plscol0(kGrey, 200, 200, 200);
+  plinit();
+  pladv(0);
+  plschr(0.0, 1.15);
+  const Range xr = x_range(c);
+  if (c.has_phase) {
+    panel(c, xr, false, 0.55, 0.92, true);
+    panel(c, xr, true, 0.08, 0.42, true);
+  } else {
+    panel(c, xr, false, 0.12, 0.88, true);
+  }
+  plvpor(0.11, 0.96, 0.0, 1.0);
+  plwind(0.0, 1.0, 0.0, 1.0);
+  plmtex("t", -1.6, 0.5, 0.5, title.c_str());
+  plend1();
+}
+
+}  // namespace
+
+void plot_curve(const AlignedCurve& curve, const std::string& title, const std::string& stem) {
+  render(curve, title, "svg", stem + ".svg");
+  render(curve, title, "pngcairo", stem + ".png");
+}
+
+}  // namespace seakeep::compare::detail
