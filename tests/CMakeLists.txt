@@ -67,3 +67,11 @@ seakeep_test(kernel_cli_tests
   SOURCES regression/kernel_cli_test.cpp
   LIBS seakeep::acv_kernel)
 add_dependencies(kernel_cli_tests seakeep)
+
+# compare (issue 8): conversions, measured-data reader, alignment and metrics, report (headless
+# Chromium), and the command-line contract
+seakeep_test(compare_tests
+  SOURCES unit/compare/normalisation_test.cpp unit/compare/measured_test.cpp unit/compare/metrics_test.cpp
+          unit/compare/report_test.cpp regression/compare_cli_test.cpp
+  LIBS seakeep::compare nlohmann_json::nlohmann_json)
+add_dependencies(compare_tests seakeep)

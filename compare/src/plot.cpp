@@ -122,11 +122,11 @@ void render(const AlignedCurve& c, const std::string& title, const std::string& 
   plscol0(kGrey, 200, 200, 200);
   plinit();
   pladv(0);
-  plschr(0.0, 1.15);
+  plschr(0.0, c.has_phase ? 1.15 * 620.0 / 900.0 : 1.15);  // cairo scales text with the page height
   const Range xr = x_range(c);
   if (c.has_phase) {
     panel(c, xr, false, 0.55, 0.92, true);
-    panel(c, xr, true, 0.08, 0.42, true);
+    panel(c, xr, true, 0.08, 0.44, true);
   } else {
     panel(c, xr, false, 0.12, 0.88, true);
   }

@@ -95,7 +95,7 @@ std::string page(const std::vector<CaseComparison>& cases, const std::string& ti
        "body{font-family:sans-serif;margin:2em;max-width:1400px;color:#111}\n"
        "table.summary{border-collapse:collapse;margin:1em 0}\n"
        "table.summary td,table.summary th{border:1px solid #999;padding:0.25em 0.6em;text-align:right}\n"
-       "table.summary td:first-child,table.summary td:nth-child(2){text-align:left}\n"
+       "table.summary td:nth-child(-n+4),table.summary td:last-child{text-align:left}\n"
        "table.summary th{background:#e8eef7}\n"
        ".figures{display:flex;flex-wrap:wrap;gap:1em}\n"
        "figure{margin:0;width:450px}\nfigure img{width:450px;border:1px solid #ccc}\n"
