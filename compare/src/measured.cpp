@@ -74,7 +74,8 @@ std::string allowed_list(const Quantity& q) {
 }
 
 Column classify(const std::string& cell, const std::string& where) {
-  const auto [raw_name, raw_token] = split_unit(cell, where);
+  const auto parts = split_unit(cell, where);
+  const std::string raw_name = parts.first, raw_token = parts.second;
   const std::string name = lower(raw_name), token = lower(raw_token);
   Column c;
   c.role = ColumnRole::Value;

@@ -135,7 +135,7 @@ PredictedSet read_predicted(const std::string& directory) {
 
   // Group by condition; frequencies ascending.
   for (const auto& [key, value] : grid) {
-    const auto [speed, heading_deg, omega] = key;
+    const double speed = std::get<0>(key), heading_deg = std::get<1>(key), omega = std::get<2>(key);
     const double heading = heading_deg * core::kPi / 180.0;
     auto it = std::find_if(set.conditions.begin(), set.conditions.end(),
                            [&](const PredictedCondition& c) { return c.speed == speed && c.heading == heading; });
