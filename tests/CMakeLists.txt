@@ -75,3 +75,5 @@ seakeep_test(compare_tests
           unit/compare/report_test.cpp regression/compare_cli_test.cpp
   LIBS seakeep::compare nlohmann_json::nlohmann_json)
 add_dependencies(compare_tests seakeep)
+set_tests_properties(compare_tests PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_fontconfig.supp")

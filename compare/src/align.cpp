@@ -150,7 +150,8 @@ Alignment align(const MeasuredFile& measured, const PredictedSet& predicted, con
       const PointContext d_at = present(w_nd);
       AlignedPoint a;
       a.line = p.line;
-      a.x = x_from_omega(mc.x_kind, d_at.wave.omega, dd, out.speed, mc.heading);
+      // At the measured scale the abscissa is the file's own (no round-trip rounding).
+      a.x = lambda == 1.0 ? p.x : x_from_omega(mc.x_kind, d_at.wave.omega, dd, out.speed, mc.heading);
       a.measured = from_canonical(mc.quantity, mc.norm, to_canonical(mc.quantity, mc.norm, p.value, m_at, where), d_at, where);
       a.predicted = from_canonical(mc.quantity, mc.norm, interpolate(wnd, amp, w_nd), d_at, where);
       if (out.has_phase) {
