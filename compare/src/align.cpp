@@ -42,6 +42,7 @@ ModelDimensions complete(const MeasuredMetadata& meta, const ModelDimensions& p,
 
 Norm si_norm(const Quantity& q) {
   if (q.family == Family::Motion) return q.i >= 4 ? Norm::RadPerM : Norm::MPerM;
+  if (q.family == Family::Point) return q.j >= kFirstPointAcceleration ? Norm::MPerS2PerM : Norm::MPerM;
   return Norm::Si;
 }
 
@@ -95,8 +96,9 @@ Alignment align(const MeasuredFile& measured, const PredictedSet& predicted, con
     const auto values = pc->values.find(qname);
     if (values == pc->values.end())
       throw InputError(first_where, mc.column, "'" + qname + "' is not among the predictions in " + predicted.directory +
-                                                   (mc.quantity.family == Family::Motion ? " (surge is not computed by strip theory)"
-                                                                                         : " (rao writes it with [output] formats \"csv\")"));
+                                                   (mc.quantity.family == Family::Motion  ? " (surge is not computed by strip theory)"
+                                                    : mc.quantity.family == Family::Point ? " (points.csv: the case's [output] points)"
+                                                                                          : " (rao writes it with [output] formats \"csv\")"));
     // Prediction in canonical form on omega sqrt(L/g), clipped frequencies left out.
     std::vector<double> wnd, amp, phase;
     for (std::size_t k = 0; k < pc->omega.size(); ++k) {

@@ -280,7 +280,7 @@ MeasuredFile parse_measured(std::istream& in, const std::string& source) {
         throw InputError(where, c.cell, "a phase without its amplitude '" + columns[c.amplitude].cell + "'");
       if (c.role != ColumnRole::Value || rec.cells[k].empty()) continue;
       const double value = cell_number(k);
-      if (c.quantity.family == Family::Motion || c.quantity.family == Family::Excitation)
+      if (c.quantity.family != Family::AddedMass && c.quantity.family != Family::Damping)
         core::check::non_negative(value, c.cell, where);
       MeasuredPoint point{rec.line, x, value, std::nullopt};
       std::optional<PhaseNorm> phase_norm;

@@ -21,7 +21,10 @@ std::string lower_ascii(std::string t) {
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   return t;
 }
+bool point_acceleration(const Quantity& q) { return q.family == Family::Point && q.j >= kFirstPointAcceleration; }
+
 int rotations(const Quantity& q) {
+  if (q.family == Family::Point) return 0;
   return q.family == Family::Motion || q.family == Family::Excitation ? rotational(q.i)
                                                                       : rotational(q.i) + rotational(q.j);
 }
@@ -60,6 +63,8 @@ double si_per_unit(const Quantity& q, Norm norm, const PointContext& at, const s
     case Norm::PerC:
       return q.i == 3 ? need(d.c33, "c33", norm, where) : at.wave.k * need(d.c55, "c55", norm, where);
     case Norm::NdRhoGL: return need(d.rho, "rho", norm, where) * d.g * std::pow(L, 2 + p);
+    case Norm::MPerS2PerM: return 1.0;
+    case Norm::GPerM: return d.g;
   }
   return 1.0;
 }
@@ -70,12 +75,16 @@ Norm canonical_norm(const Quantity& q) {
     case Family::AddedMass:
     case Family::Damping: return Norm::NdRhoV;
     case Family::Excitation: return Norm::NdRhoGL;
+    case Family::Point: return point_acceleration(q) ? Norm::MPerS2PerM : Norm::MPerM;
   }
   return Norm::Si;
 }
 
-// SI value of one canonical unit: rotations eta L / zeta_a, so rad/m = canonical / L.
+// SI value of one canonical unit: rotations eta L / zeta_a, so rad/m = canonical / L; local
+// accelerations a L / (g zeta_a), so m/s^2/m = canonical g / L.
 double si_per_canonical(const Quantity& q, const PointContext& at, const std::string& where) {
+  if (point_acceleration(q)) return at.dims.g / need(at.dims.length, "length", Norm::MPerS2PerM, where);
+  if (q.family == Family::Point) return 1.0;
   if (q.family == Family::Motion) return rotational(q.i) ? 1.0 / need(at.dims.length, "length", Norm::RadPerM, where) : 1.0;
   return si_per_unit(q, canonical_norm(q), at, where);
 }
@@ -176,11 +185,32 @@ std::string Quantity::name() const {
     case Family::AddedMass: return std::string("a") + std::to_string(i) + std::to_string(j);
     case Family::Damping: return std::string("b") + std::to_string(i) + std::to_string(j);
     case Family::Excitation: return std::string("x") + std::to_string(i);
+    case Family::Point: return point_quantities()[static_cast<std::size_t>(j)] + "@" + std::to_string(i);
   }
   return {};
 }
 
+const std::vector<std::string>& point_quantities() {
+  static const std::vector<std::string> names = {"surge_motion",       "sway_motion",       "heave_motion",
+                                                 "relative_vertical_motion", "surge_acceleration", "sway_acceleration",
+                                                 "vertical_acceleration"};
+  return names;
+}
+
 std::optional<Quantity> parse_quantity(std::string_view n) {
+  if (const auto at = n.find('@'); at != std::string_view::npos) {
+    const std::string_view kind = n.substr(0, at), index = n.substr(at + 1);
+    int point = 0;
+    if (index.empty() || index.size() > 4) return std::nullopt;
+    for (char c : index) {
+      if (c < '0' || c > '9') return std::nullopt;
+      point = 10 * point + (c - '0');
+    }
+    const auto& kinds = point_quantities();
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      if (point > 0 && kind == kinds[k]) return Quantity{Family::Point, point, static_cast<int>(k)};
+    return std::nullopt;
+  }
   for (int m = 0; m < 6; ++m)
     if (n == kModeNames[m]) return Quantity{Family::Motion, m + 1, m + 1};
   auto mode = [](char c) { return c >= '1' && c <= '6' ? c - '0' : 0; };
@@ -202,6 +232,8 @@ std::string norm_token(Norm norm) {
     case Norm::NdRhoL: return "nd_rho_L";
     case Norm::PerC: return "per_C";
     case Norm::NdRhoGL: return "nd_rho_g_L";
+    case Norm::MPerS2PerM: return "m/s^2/m";
+    case Norm::GPerM: return "g/m";
   }
   return {};
 }
@@ -216,6 +248,9 @@ std::vector<Norm> allowed_norms(const Quantity& q) {
     case Family::Excitation:
       if (q.i == 3 || q.i == 5) return {Norm::Si, Norm::PerC, Norm::NdRhoGL};
       return {Norm::Si, Norm::NdRhoGL};
+    case Family::Point:
+      if (point_acceleration(q)) return {Norm::MPerS2PerM, Norm::GPerM};
+      return {Norm::MPerM};
   }
   return {};
 }
@@ -235,6 +270,7 @@ std::string canonical_name(const Quantity& q) {
     case Family::AddedMass: return "A" + ij + "/(rho V" + lp + ")";
     case Family::Damping: return "B" + ij + "/(rho V" + lp + ") sqrt(L/g)";
     case Family::Excitation: return "|X" + std::to_string(q.i) + "|/(rho g L^" + std::to_string(2 + p) + " zeta_a)";
+    case Family::Point: return point_acceleration(q) ? q.name() + " L/(g zeta_a)" : q.name() + "/zeta_a";
   }
   return {};
 }
@@ -247,7 +283,9 @@ std::string value_label(const Quantity& q, Norm norm) {
   const std::string l3p = p == 0 ? "L³" : p == 1 ? "L⁴" : "L⁵";
   const std::string xi = "|X" + std::to_string(q.i) + "|";
   switch (norm) {
-    case Norm::MPerM: return q.name() + " " + s + "a/ζa [m/m]";
+    case Norm::MPerM: return q.family == Family::Point ? q.name() + " /ζa [m/m]" : q.name() + " " + s + "a/ζa [m/m]";
+    case Norm::MPerS2PerM: return q.name() + " /ζa [m/s²/m]";
+    case Norm::GPerM: return q.name() + " /(gζa) [1/m]";
     case Norm::RadPerM: return q.name() + " " + s + "a/ζa [rad/m]";
     case Norm::DegPerM: return q.name() + " " + s + "a/ζa [deg/m]";
     case Norm::PerKZeta: return q.name() + " " + s + "a/(kζa) [-]";

@@ -132,6 +132,13 @@ PredictedSet read_predicted(const std::string& directory) {
     const int m = mode_index(r.cells[t.column("mode")], where);
     into[std::string("x") + std::to_string(m)] = {num("re"), num("im")};
   });
+  add_optional("points.csv", [](const auto& r, const Table& t, auto& num, auto& into, const std::string& where) {
+    const double point = num("point");
+    if (point < 1 || point != std::floor(point) || point > 9999) throw InputError(where, "point", "point indices start at 1");
+    const std::string name = r.cells[t.column("quantity")] + "@" + std::to_string(static_cast<int>(point));
+    if (!parse_quantity(name)) throw InputError(where, "quantity", "unknown local quantity '" + r.cells[t.column("quantity")] + "'");
+    into[name] = std::polar(num("amplitude"), num("phase") * core::kPi / 180.0);
+  });
 
   // Group by condition; frequencies ascending.
   for (const auto& [key, value] : grid) {

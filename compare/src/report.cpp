@@ -232,6 +232,11 @@ std::string points_csv(const std::vector<CaseComparison>& cases) {
 }
 
 void write_report(const std::vector<CaseComparison>& cases, const std::string& directory, const std::string& title) {
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (slug(cases[i].meta.case_name) == slug(cases[j].meta.case_name))
+        throw core::InputError(cases[i].measured_file, "@case", "'" + cases[i].meta.case_name + "' names the same case as " +
+                                                                 cases[j].measured_file + ": give each file its own @case");
   const fs::path target(directory);
   std::error_code ec;
   fs::create_directories(target / "plots", ec);

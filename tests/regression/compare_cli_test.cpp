@@ -72,4 +72,10 @@ TEST(CompareCli, RefusesWhatCannotBeAlignedWithTheReason) {
                      (scratch() / "y").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("is not a directory"), std::string::npos) << r.err;
+  // Two files of one case would share figure names.
+  const auto twice = run("compare --predicted " + pred.string() + " --measured " + m.string() + " --predicted " + pred.string() +
+                         " --measured " + m.string() + " -o " + (scratch() / "z").string());
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find("@case"), std::string::npos) << twice.err;
+  EXPECT_FALSE(fs::exists(scratch() / "z"));
 }

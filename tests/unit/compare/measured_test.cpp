@@ -72,6 +72,11 @@ TEST(CompareMeasured, SpeedsInKnotsPhasesAndSeveralHeadings) {
   ASSERT_TRUE(f.curves[0].points[0].phase.has_value());
   EXPECT_FALSE(f.curves[0].points[1].phase.has_value());
   EXPECT_NEAR(f.curves[1].heading, 150.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  const MeasuredFile p = parse(std::string(kHead) + "froude,heading,period,relative_vertical_motion@2[m/m]\n0.1,180,1.5,1.2\n");
+  EXPECT_EQ(p.curves[0].quantity.family, Family::Point);
+  EXPECT_EQ(p.curves[0].quantity.name(), "relative_vertical_motion@2");
+  expect_refused(std::string(kHead) + "froude,heading,period,vertical_acceleration@0[g/m]\n", 5, "vertical_acceleration@0[g/m]",
+                 "unknown column");
 }
 
 TEST(CompareMeasured, MalformedFilesAreRefusedWithLineAndField) {

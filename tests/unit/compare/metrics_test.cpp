@@ -129,6 +129,17 @@ TEST(CompareMetrics, InterpolatesLinearlyBetweenPredictedFrequencies) {
   EXPECT_NEAR(a.curves[0].points[0].measured, 0.7, 1e-15);
 }
 
+TEST(CompareMetrics, PointAccelerationInUnitsOfG) {
+  // vertical_acceleration@1 = omega^2 |H| m/s^2 per m; in g/m divided by g = 9.81 of the file.
+  const std::string text = "@format = seakeep-measured 1\n@length = 3 m\n@g = 9.81\n@heading = 180\n@froude = 0\n"
+                           "omega,vertical_acceleration@1[g/m],vertical_acceleration@1_phase[deg_lead]\n1.0,0.5,0\n";
+  const Alignment a = align(parse(text), test::synthetic_prediction(), {});
+  ASSERT_EQ(a.curves.size(), 1u);
+  EXPECT_NEAR(a.curves[0].points[0].predicted, std::abs(heave_h(1.0)) / 9.81, 1e-13);
+  // -omega^2 H at omega_n: H = 1/(2 i zeta) = -5 i, so the acceleration 5 i leads the wave by 90 deg.
+  EXPECT_NEAR(*a.curves[0].points[0].predicted_phase, 90.0, 1e-9);
+}
+
 TEST(CompareMetrics, EncounterFrequencyAbscissaAtSpeedMapsBackToTheWaveFrequency) {
   // Fn 0.3 head seas: the measured omega_e sqrt(L/g) of each node maps back to that node.
   const double fn = 0.3, u = fn * std::sqrt(9.81 * 3.0);

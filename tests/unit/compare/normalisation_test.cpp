@@ -31,7 +31,7 @@ ModelDimensions dims() {
 double si_of_unit(const Quantity& q, Norm n, const PointContext& at) {
   const auto& d = at.dims;
   const double L = d.length;
-  const int p = (q.i >= 4) + (q.family == Family::AddedMass || q.family == Family::Damping ? (q.j >= 4) : 0);
+  const int p = q.family == Family::Point ? 0 : (q.i >= 4) + (q.family == Family::AddedMass || q.family == Family::Damping ? (q.j >= 4) : 0);
   switch (n) {
     case Norm::MPerM: return 1.0;
     case Norm::RadPerM: return 1.0;
@@ -44,6 +44,8 @@ double si_of_unit(const Quantity& q, Norm n, const PointContext& at) {
     case Norm::NdRhoL: return d.rho * std::pow(L, 3 + p) * (q.family == Family::Damping ? std::abs(at.wave.omega_e) : 1.0);
     case Norm::PerC: return q.i == 3 ? d.c33 : at.wave.omega * at.wave.omega / d.g * d.c55;
     case Norm::NdRhoGL: return d.rho * d.g * std::pow(L, 2 + p);
+    case Norm::MPerS2PerM: return 1.0;
+    case Norm::GPerM: return d.g;
   }
   return 0.0;
 }
@@ -51,7 +53,7 @@ double si_of_unit(const Quantity& q, Norm n, const PointContext& at) {
 std::vector<Quantity> quantities() {
   std::vector<Quantity> qs;
   for (const char* n : {"sway", "heave", "roll", "pitch", "yaw", "a33", "a35", "a53", "a55", "a22", "a44", "b33", "b35",
-                        "b55", "b26", "x2", "x3", "x4", "x5", "x6"})
+                        "b55", "b26", "x2", "x3", "x4", "x5", "x6", "heave_motion@1", "vertical_acceleration@2"})
     qs.push_back(*parse_quantity(n));
   return qs;
 }
@@ -74,7 +76,8 @@ TEST(CompareNormalisation, EveryPairOfNormalisationsRoundTripsAndMatchesItsDefin
         ++pairs;
       }
   // 2 translations x 1 + 3 rotations x 4^2 + 10 coefficients x 3^2 + (x3, x5) x 3^2 + (x2, x4, x6) x 2^2
-  EXPECT_EQ(pairs, 2 + 48 + 90 + 18 + 12);
+  // + a point motion x 1 + a point acceleration x 2^2
+  EXPECT_EQ(pairs, 2 + 48 + 90 + 18 + 12 + 1 + 4);
 }
 
 TEST(CompareNormalisation, CanonicalFormIsUnchangedByFroudeScaling) {
@@ -100,6 +103,9 @@ TEST(CompareNormalisation, CanonicalFormIsUnchangedByFroudeScaling) {
   same("x5", Norm::Si, 1272.0, 1272.0 * std::pow(lambda, 3));
   same("x3", Norm::PerC, 0.5, 0.5);
   same("b33", Norm::NdRhoL, 0.3, 0.3);
+  same("vertical_acceleration@1", Norm::MPerS2PerM, 2.0, 2.0 / lambda);  // a ~ lambda^0 per zeta_a ~ lambda
+  same("vertical_acceleration@1", Norm::GPerM, 0.2, 0.2 / lambda);
+  same("relative_vertical_motion@3", Norm::MPerM, 1.3, 1.3);
 }
 
 TEST(CompareNormalisation, EveryPairOfAbscissaeRoundTrips) {

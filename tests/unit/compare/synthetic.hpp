@@ -51,6 +51,7 @@ inline compare::PredictedSet synthetic_prediction(double speed = 0.0) {
     c.values["heave"].push_back(heave_h(w));
     c.values["pitch"].push_back(0.3 * heave_h(w));
     c.values["a33"].push_back(40.0 + 20.0 * w);  // linear in omega: interpolation is exact
+    c.values["vertical_acceleration@1"].push_back(-w * w * heave_h(w));
   }
   p.conditions.push_back(c);
   return p;

@@ -5,6 +5,7 @@
 //   motions:      translations eta/zeta_a, rotations eta L/zeta_a;
 //   added mass:   A_ij/(rho V L^p), damping B_ij/(rho V L^p) sqrt(L/g), p = rotational indices of ij;
 //   excitation:   |X_i|/(rho g L^(2+r)) per unit wave amplitude, r = 1 for moments;
+//   points:       motions eta/zeta_a, accelerations a L/(g zeta_a);
 //   phase:        lead in degrees relative to the wave crest at O (docs/conventions.md).
 #pragma once
 
@@ -54,16 +55,20 @@ double omega_from_x(XKind kind, double x, const ModelDimensions& dims, double sp
                     const std::string& where, const std::string& field);
 double x_from_omega(XKind kind, double omega, const ModelDimensions& dims, double speed, double heading);
 
-enum class Family { Motion, AddedMass, Damping, Excitation };
+enum class Family { Motion, AddedMass, Damping, Excitation, Point };
 // A response quantity: motion mode i, coefficient ij, or exciting force/moment i (modes 1-6:
-// surge, sway, heave, roll, pitch, yaw).
+// surge, sway, heave, roll, pitch, yaw); or local quantity j (point_quantities()) at point i of
+// the case's [output] points (points.csv of seakeep rao).
 struct Quantity {
   Family family = Family::Motion;
   int i = 3, j = 3;
-  std::string name() const;  // heave, a33, b35, x5
+  std::string name() const;  // heave, a33, b35, x5, vertical_acceleration@2
   bool operator==(const Quantity&) const = default;
 };
 std::optional<Quantity> parse_quantity(std::string_view lower_case_name);
+// The local quantities of points.csv: motions (m/m) first, then accelerations (m/s^2 per m).
+const std::vector<std::string>& point_quantities();
+inline constexpr int kFirstPointAcceleration = 4;
 
 // Amplitude normalisations (header tokens in docs/compare.md).
 enum class Norm {
@@ -77,6 +82,8 @@ enum class Norm {
   NdRhoL,            // nd_rho_L: A/(rho L^(3+p)); B/(rho omega_e L^(3+p)) (WAMIT, ULEN = L)
   PerC,              // per_C: |X3|/(C33 zeta_a), |X5|/(k C55 zeta_a) (Journee 1992)
   NdRhoGL,           // nd_rho_g_L: |X|/(rho g L^(2+r) zeta_a) (WAMIT, ULEN = L)
+  MPerS2PerM,        // m/s^2/m: acceleration per wave amplitude
+  GPerM,             // g/m: acceleration in units of g per wave amplitude
 };
 std::string norm_token(Norm norm);
 std::vector<Norm> allowed_norms(const Quantity& q);
