@@ -84,3 +84,12 @@ seakeep_test(hull_mesh_cli_tests
   SOURCES regression/hull_mesh_cli_test.cpp
   LIBS seakeep::core)
 add_dependencies(hull_mesh_cli_tests seakeep)
+# compare (issue 8): conversions, measured-data reader, alignment and metrics, report (headless
+# Chromium), and the command-line contract
+seakeep_test(compare_tests
+  SOURCES unit/compare/normalisation_test.cpp unit/compare/measured_test.cpp unit/compare/metrics_test.cpp
+          unit/compare/report_test.cpp regression/compare_cli_test.cpp
+  LIBS seakeep::compare nlohmann_json::nlohmann_json)
+add_dependencies(compare_tests seakeep)
+set_tests_properties(compare_tests PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_fontconfig.supp")

@@ -20,5 +20,6 @@ void register_hull_fair(CLI::App& hull, Action& action);  // `hull fair`, called
 void register_waves(CLI::App& app, Action& action);
 void register_kernel(CLI::App& app, Action& action);
 void register_timeseries(CLI::App& app, Action& action);
+void register_compare(CLI::App& app, Action& action);
 
 }  // namespace seakeep::cli
