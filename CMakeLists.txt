@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(strip)
+add_subdirectory(foils)
 add_subdirectory(acv_kernel)
 add_subdirectory(waves)
 add_subdirectory(hullgen)
