@@ -67,3 +67,10 @@ seakeep_test(kernel_cli_tests
   SOURCES regression/kernel_cli_test.cpp
   LIBS seakeep::acv_kernel)
 add_dependencies(kernel_cli_tests seakeep)
+
+# foils (issue 5): Theodorsen/Sears against mpmath and the shared table, element terms by hand and
+# by identity, the spanwise closed forms against quadrature (they include the part's src/ header).
+seakeep_test(foils_tests
+  SOURCES unit/foils/theodorsen_test.cpp unit/foils/foil_terms_test.cpp unit/foils/span_integrals_test.cpp
+  LIBS seakeep::foils)
+target_include_directories(foils_tests PRIVATE ${PROJECT_SOURCE_DIR}/foils/src)

@@ -26,8 +26,10 @@ void FoilElement::validate(const std::string& where) const {
     throw core::InputError(where, p + "z",
                            "element reaches z = " + check::number(z_top) +
                                " m, at or above the waterline: lower it or set surface_piercing = true");
-  if (surface_piercing && z >= 0.0)
-    throw core::InputError(where, p + "z", "the midpoint of a surface-piercing element must be under water (z < 0)");
+  if (surface_piercing && std::abs(z_top) > 1e-3 * span)
+    throw core::InputError(where, p + "z",
+                           "a surface-piercing element is given by its immersed part: its upper end must be at the "
+                           "waterline (z + span/2 |sin dihedral| = 0), not at z = " + check::number(z_top) + " m");
   if (mirrored && y == 0.0)
     throw core::InputError(where, p + "mirrored", "a mirrored pair needs y != 0 (a centreplane element is given once)");
 }

@@ -135,17 +135,19 @@ ForceContribution element_zero_speed(const FoilElement& e, const FoilConditions&
   Vector6d cd_mode;
   for (int j = 0; j < 6; ++j) cd_mode(j) = hoerner_drag(mode_angle_of_attack(e, j));
   cd_mode(0) = 0.0;
+  const double cd_normal = hoerner_drag(0.5 * kPi);
 
   // Viscous damping: |v(y')| = w |A + B y'|, A = N(0) . eta, B = eta4 (report eqs. 24-26, exact).
+  // The force of mode k's motion uses mode k's C_D; the spanwise part y' eta4 of roll meets the
+  // element normally (alpha = 90 deg), its midpoint part q eta4 at roll's angle of attack.
   const cd a_mid = g.n0.cast<cd>().dot(c.motion), b_roll = c.motion(3);
   const detail::AbsMoments am = detail::abs_linear_moments(a_mid, b_roll, s);
-  Matrix6d fnn = am.m0 * g.n0 * g.n0.transpose();  // int |v|/w N N^T
-  for (int j = 0; j < 6; ++j) {
-    fnn(j, 3) += am.m1 * g.n0(j);
-    fnn(3, j) += am.m1 * g.n0(j);
-  }
-  fnn(3, 3) += am.m2;
-  out.damping = b_unit * w * fnn * cd_mode.asDiagonal();
+  Vector6d f_n = am.m0 * g.n0, f_ny = am.m1 * g.n0;  // int |v|/w N_j, int |v|/w N_j y'
+  f_n(3) += am.m1;
+  f_ny(3) += am.m2;
+  Matrix6d fnn = f_n * (g.n0.cwiseProduct(cd_mode)).transpose();
+  fnn.col(3) += cd_normal * f_ny;
+  out.damping = b_unit * w * fnn;
 
   // Wave-making damping of surface-piercing elements (report eq. 31-32), at the midpoint.
   if (e.surface_piercing) {
@@ -158,9 +160,11 @@ ForceContribution element_zero_speed(const FoilElement& e, const FoilConditions&
   const WaveAtElement wave = wave_at(e, g, c);
   const double a = c.rho * kPi * e.chord * e.chord / 4.0;
   const Vector6cd inertial = a * cd(0.0, w) * wave.w0 * weighted_n(g.n0, detail::exp_moments(wave.rate, s));
-  const Vector6cd viscous = b_unit * c.wave_amplitude * std::abs(wave.w0) * wave.w0 *
-                            weighted_n(g.n0, detail::exp_moments(wave.rate + wave.k * g.sin_g, s));
-  out.force = inertial + cd_mode.cast<cd>().asDiagonal() * viscous;
+  const cd vis_scale = b_unit * c.wave_amplitude * std::abs(wave.w0) * wave.w0;
+  const detail::SpanMoments vm = detail::exp_moments(wave.rate + wave.k * g.sin_g, s);
+  Vector6cd viscous = vis_scale * vm.m0 * g.n0.cwiseProduct(cd_mode).cast<cd>();
+  viscous(3) += vis_scale * cd_normal * vm.m1;
+  out.force = inertial + viscous;
   return out;
 }
 
@@ -168,6 +172,7 @@ ForceContribution element_forward_speed(const FoilElement& e, const FoilConditio
   ForceContribution out;
   out.name = e.name;
   const Geometry g = geometry(e);
+  if (!(c.speed > 0.0)) throw core::InputError("", "speed", "the forward-speed foil terms need U > 0 (zero speed: ZERO's terms)");
   const double s = e.span, b = 0.5 * e.chord, u = c.speed, we = c.encounter(), w = std::abs(we);
   const double a = c.rho * kPi * b * b, lambda = e.lift_slope / (2.0 * kPi);
   const double k1 = w * b / u;

@@ -28,7 +28,8 @@ struct FoilElement {
 
   // Throws core::InputError naming `where` and the field: positive span and chord, dihedral in
   // [0, pi], non-negative ASP, finite coordinates, the whole element under water (both span ends
-  // at z < 0) unless surface piercing, a mirrored element off the centreplane.
+  // at z < 0) or, for a surface-piercing element, its immersed part only (upper end at z = 0),
+  // a mirrored element off the centreplane.
   void validate(const std::string& where) const;
   double span_factor() const { return (span / chord) / (span / chord + aspect_constant); }
 };
