@@ -74,3 +74,6 @@ seakeep_test(foils_tests
   SOURCES unit/foils/theodorsen_test.cpp unit/foils/foil_terms_test.cpp unit/foils/span_integrals_test.cpp
   LIBS seakeep::foils)
 target_include_directories(foils_tests PRIVATE ${PROJECT_SOURCE_DIR}/foils/src)
+seakeep_test(foils_validation_tests
+  SOURCES validation/foil_strut_cw_test.cpp
+  LIBS seakeep::foils seakeep::strip)
