@@ -48,7 +48,9 @@ TEST(FoilStrutCw, FrankThinPlateBesideReportTable) {
     EXPECT_NEAR(c.value, 0.5 * (b.value + plate), 0.01 * c.value);
     if (nu <= 1.0) {
       if (plate > peak) peak = plate, peak_nu = nu;
-      if (nu <= 0.7) EXPECT_GT(plate, previous);  // rises from C_w(0) = 0 to the peak
+      if (nu <= 0.7) {
+        EXPECT_GT(plate, previous);  // rises from C_w(0) = 0 to the peak
+      }
       previous = plate;
       // Cross-code: the report's curve (two decimals off a figure of Frank results) and ours,
       // except the report's 0.24 at nu s = 0.1, which breaks its own rise from 0 (0.24, 0.11,
