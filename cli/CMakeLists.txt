@@ -6,10 +6,12 @@ add_library(seakeep_cli_lib STATIC
   src/case_file.cpp
   src/rao_job.cpp
   src/hull_to_strip.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/foil_case.cpp
+  src/foil_job.cpp)
 add_library(seakeep::cli_lib ALIAS seakeep_cli_lib)
 target_include_directories(seakeep_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seakeep_cli_lib PUBLIC seakeep::strip seakeep::hullgen seakeep::core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(seakeep_cli_lib PUBLIC seakeep::strip seakeep::foils seakeep::hullgen seakeep::core PRIVATE tomlplusplus::tomlplusplus)
 seakeep_target_options(seakeep_cli_lib)
 
 add_executable(seakeep

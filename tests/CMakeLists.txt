@@ -77,3 +77,7 @@ target_include_directories(foils_tests PRIVATE ${PROJECT_SOURCE_DIR}/foils/src)
 seakeep_test(foils_validation_tests
   SOURCES validation/foil_strut_cw_test.cpp
   LIBS seakeep::foils seakeep::strip)
+seakeep_test(foils_cli_tests
+  SOURCES regression/foils_cli_test.cpp
+  LIBS seakeep::core)
+add_dependencies(foils_cli_tests seakeep)

@@ -12,6 +12,7 @@
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/validate.hpp"
+#include "foil_case_toml.hpp"
 #include "seakeep/hullgen/offsets_io.hpp"
 
 namespace seakeep::cli {
@@ -129,7 +130,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
                      "TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root);
-  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "output"});
+  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "output", "foils"});
   CaseFile c;
   c.path = path;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -303,6 +304,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
       }
     }
   }
+  c.foils = parse_foil_case(root, path);
   return c;
 }
 

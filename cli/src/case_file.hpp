@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "foil_case.hpp"
 #include "seakeep/hullgen/parametric.hpp"
 
 namespace seakeep::cli {
@@ -52,6 +53,8 @@ struct CaseFile {
   std::vector<std::string> formats{"csv", "json"};
   // Points for local motions, hull axes: x from the file's origin, y to port, z above baseline [m].
   std::vector<std::array<double, 3>> points;
+
+  std::optional<FoilCase> foils;  // [foils] (foil_case.hpp)
 
   std::vector<std::string> warnings;  // e.g. negative GM
 };

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "foil_job.hpp"
 #include "hull_to_strip.hpp"
 #include "output.hpp"
 #include "seakeep/core/atomic_file.hpp"
@@ -46,6 +47,7 @@ struct Condition {
   double speed, heading, omega;
   strip::StripForces forces;
   strip::MotionResponse motion;
+  FoilRun foil;
 };
 
 // WAMIT numeric files (FORMATS.md; WAMIT manual ch. 3) for zero speed, ULEN = 1 m, so the
@@ -112,7 +114,10 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   const hullgen::Hull hull = load_hull(c);
   const double x_ref = 0.5 * (hull.x_aft() + hull.x_fore());
   hullgen::FloatingPosition position{c.draft.value_or(0.0), c.trim, x_ref};
-  if (c.displacement) position = hullgen::solve_equilibrium(hull, *c.displacement, *c.lcg, c.rho, x_ref);
+  if (c.displacement) {
+    const auto [hull_displacement, hull_lcg] = hull_loading(c);  // the foils' buoyancy carries its share
+    position = hullgen::solve_equilibrium(hull, hull_displacement, hull_lcg, c.rho, x_ref);
+  }
   const hullgen::Hydrostatics hydro = hullgen::compute_hydrostatics(hull, position, c.rho, c.kg);
   const double x_g = c.lcg.value_or(hydro.lcb);
   if (hydro.gmt < 0.0)
@@ -145,9 +150,10 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
 
   strip::MotionSystem system;
   const double zg = c.kg - position.waterline_z(x_g);
-  system.mass = strip::mass_matrix({hydro.displacement, zg, c.kxx, c.kyy, c.kzz, 0.0});
+  system.mass = strip::mass_matrix({hydro.displacement + foil_mass(c), zg, c.kxx, c.kyy, c.kzz, 0.0});
   system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
   system.roll_damping_fraction = c.roll_damping_fraction;
+  const FoilSetup foil = foil_setup(c, x_g, position.waterline_z(x_g), zg);
   strip::StripOptions so;
   so.rho = c.rho;
   so.g = c.g;
@@ -163,7 +169,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   std::vector<Condition> conditions;
   for (double u : c.speeds)
     for (double mu : c.headings)
-      for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}});
+      for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}, {}});
   const int total = static_cast<int>(conditions.size());
   const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<int> next{0}, done{0};
@@ -173,7 +179,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       for (int i; (i = next.fetch_add(1)) < total;) {
         Condition& k = conditions[i];
         k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so);
-        k.motion = strip::solve_motions(k.forces, system);
+        k.motion = solve_with_foils(foil, k.forces, system, k.speed, k.heading, k.omega, k.foil);
         ++done;
       }
     } catch (...) {
@@ -188,7 +194,9 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   if (progress) progress(done.load(), total);
+  FoilTables foil_tables(c, foil);
   for (const Condition& k : conditions) {
+    foil_tables.add(k.speed, k.heading, k.omega, k.forces, system, k.motion, k.foil);
     const strip::StripForces& f = k.forces;
     const strip::MotionResponse& m = k.motion;
     const std::string head = csv_number(k.speed) + "," + csv_number(degrees(k.heading)) + "," + csv_number(k.omega) + "," +
@@ -234,6 +242,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       }
     }
   }
+  foil_tables.finish(out);
   const auto t2 = clock::now();
   out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_solve = std::chrono::duration<double>(t2 - t1).count();
