@@ -12,15 +12,19 @@ namespace check = core::check;
 
 void FoilElement::validate(const std::string& where) const {
   const std::string p = name.empty() ? std::string("element.") : name + ".";
+  // Bounds keep the products finite: a craft's foils, not a continent.
   check::positive(span, p + "span", where);
+  check::at_most(span, 1e3, p + "span", where);
   check::positive(chord, p + "chord", where);
-  check::finite(x, p + "x", where);
-  check::finite(y, p + "y", where);
-  check::finite(z, p + "z", where);
+  check::at_most(chord, 1e3, p + "chord", where);
+  check::at_most(span / chord, 1e4, p + "span / chord", where);
+  check::in_range(x, -1e4, 1e4, p + "x", where);
+  check::in_range(y, -1e4, 1e4, p + "y", where);
+  check::in_range(z, -1e4, 1e4, p + "z", where);
   check::in_range(dihedral, 0.0, core::kPi, p + "dihedral", where);
-  check::positive(lift_slope, p + "lift_slope", where);
-  check::finite(lift_slope_depth, p + "lift_slope_depth", where);
-  check::non_negative(aspect_constant, p + "aspect_constant", where);
+  check::in_range(lift_slope, 1e-6, 100.0, p + "lift_slope", where);
+  check::in_range(lift_slope_depth, -1e3, 1e3, p + "lift_slope_depth", where);
+  check::in_range(aspect_constant, 0.0, 1e3, p + "aspect_constant", where);
   const double z_top = z + 0.5 * span * std::abs(std::sin(dihedral));
   if (!surface_piercing && z_top >= 0.0)
     throw core::InputError(where, p + "z",
@@ -35,9 +39,9 @@ void FoilElement::validate(const std::string& where) const {
 }
 
 void FoilSystem::validate(const std::string& where) const {
-  check::non_negative(volume, "volume", where);
-  check::finite(x_b, "x_b", where);
-  check::finite(z_b, "z_b", where);
+  check::in_range(volume, 0.0, 1e6, "volume", where);
+  check::in_range(x_b, -1e4, 1e4, "x_b", where);
+  check::in_range(z_b, -1e4, 1e4, "z_b", where);
   if (volume > 0.0 && z_b >= 0.0) throw core::InputError(where, "z_b", "the foils' centre of buoyancy must be under water");
   if (deployed && elements.empty()) throw core::InputError(where, "elements", "foils down needs at least one element");
   for (const auto& e : elements) e.validate(where);
