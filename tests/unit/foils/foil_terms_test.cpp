@@ -244,6 +244,22 @@ TEST(ForwardSpeed, HeaveDampingIsTheodorsenLift) {
   EXPECT_GT(steady.stiffness(2, 4), 0.0);
 }
 
+// As U -> 0 the generalised Sears excitation keeps only its apparent-mass part, pi rho b^2 times the
+// wave's acceleration following the foil, i omega_e w, averaged over the chord by
+// (J0 + J2)(k3) = 2 J1(k3) / k3: the zero-speed inertial force with chordwise variation. Horizontal
+// centreline element in head seas: w0 = i omega e^{kZ}, k3 = k b.
+TEST(ForwardSpeed, ExcitationTendsToApparentMassForceAsSpeedVanishes) {
+  const FoilElement e = horizontal(0.0, 0.0, -2.0, 4.0, 1.0);
+  FoilConditions c = conditions(1.2, 180.0);
+  c.speed = 1e-7;
+  const core::ForceContribution f = element_forward_speed(e, c);
+  const double k = 1.44 / kG, b = 0.5, we = c.encounter();
+  const cd expected = kRho * kPi * b * b * 4.0 * cd(0.0, we) * cd(0.0, 1.2 * std::exp(-2.0 * k)) *
+                      (2.0 * std::cyl_bessel_j(1.0, k * b) / (k * b));
+  // 1e-6: the chordwise factor differs from ZERO's 1 by 7e-4 here, the circulatory part is O(U).
+  EXPECT_NEAR(std::abs(f.force(2) - expected), 0.0, 1e-6 * std::abs(expected));
+}
+
 TEST(StrutWaveCoefficient, ReportTable) {
   EXPECT_EQ(strut_wave_coefficient(0.0), 0.0);
   EXPECT_NEAR(strut_wave_coefficient(0.35), 0.5 * (0.31 + 0.60), 1e-15);
