@@ -125,6 +125,40 @@ TEST_F(HydrofoilExample, RetractedFoilsLeaveTheBareHull) {
     EXPECT_EQ(slurp(out / f), slurp(up_ / f)) << f;
 }
 
+// The example's foil system written in the report's axes (x aft, y starboard, dihedral from
+// starboard: x -> -x, y -> -y, G -> 180 - G) gives the same motions as in ship axes.
+TEST(FoilsCli, ReportAxesGiveTheSameMotions) {
+  std::string ship = slurp(kExample / "foils_down.toml");
+  auto replace = [](std::string& t, const std::string& from, const std::string& to) {
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+  };
+  replace(ship, "headings = [180.0, 150.0, 90.0]", "headings = [150.0]");
+  replace(ship, "omega = [0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.8, 2.0]",
+          "omega = [0.8, 1.2]");
+  replace(ship, "[damping]", "[strip]\nfrequencies = 12\n\n[damping]");
+  std::string report = ship;
+  replace(report, "axes = \"ship\"", "axes = \"report\"");
+  replace(report, "buoyancy_centre = [-6.0, -3.9]", "buoyancy_centre = [6.0, -3.9]");
+  replace(report, "x = 15.0\nz = -2.0", "x = -15.0\nz = -2.0");                                // bow strut
+  replace(report, "x = 15.0\nz = -4.2\ndihedral_deg = 0.0", "x = -15.0\nz = -4.2\ndihedral_deg = 180.0");  // bow foil
+  replace(report, "x = -10.0\ny = 2.6\nz = -4.5\ndihedral_deg = 15.0", "x = 10.0\ny = -2.6\nz = -4.5\ndihedral_deg = 165.0");
+  replace(report, "x = -10.0\ny = 4.2", "x = 10.0\ny = -4.2");  // aft strut
+  std::map<Key, double> results[2];
+  int n = 0;
+  for (const std::string* text : {&ship, &report}) {
+    const fs::path file = scratch() / ("axes" + std::to_string(n) + ".toml"), dir = scratch() / ("axes_out" + std::to_string(n));
+    std::ofstream(file) << *text;
+    fs::remove_all(dir);
+    const auto r = seakeep::test::run("rao " + file.string() + " -o " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    results[n++] = rao_amplitudes(dir / "rao.csv");
+  }
+  ASSERT_EQ(results[0].size(), 2u * 2u * 5u);
+  for (const auto& [key, value] : results[0]) EXPECT_NEAR(results[1].at(key), value, 1e-9 * (1.0 + value)) << std::get<3>(key);
+}
+
 TEST(FoilsCli, BadFoilTablesAreRefusedWithTheKeyNamed) {
   const std::string good = slurp(kExample / "foils_down.toml");
   struct Bad {
