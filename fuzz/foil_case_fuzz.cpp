@@ -12,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   toml::table root;
   try {
-    root = toml::parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz.toml");
+    root = toml::parse(std::string_view(reinterpret_cast<const char*>(data), size), std::string_view("fuzz.toml"));
   } catch (const toml::parse_error&) {
     return 0;
   }

@@ -46,6 +46,9 @@ FoilSetup foil_setup(const CaseFile& c, double x_g, double z_o, double z_g) {
   if (!c.foils) return s;
   s.system = to_ship_axes(*c.foils, x_g, z_o);  // validates (file:line of each element)
   s.active = s.system.deployed;
+  if (s.active)
+    for (double u : c.speeds)
+      if (u < 0.0) throw core::InputError(c.path, "conditions.speeds", "foils down needs speeds >= 0 (ahead, below lift-off)");
   s.z_g = z_g;
   s.criteria = c.foils->criteria;
   if (c.foils->estimate) s.initial = Eigen::Matrix<double, 6, 1>(c.foils->estimate->data());
@@ -65,7 +68,6 @@ strip::MotionResponse solve_with_foils(const FoilSetup& s, const strip::StripFor
   fc.wave_amplitude = s.wave_amplitude;
   fc.rho = s.rho;
   fc.g = s.g;
-  if (speed < 0.0) throw core::InputError("conditions.speeds", "speeds", "foils down needs speeds >= 0 (ahead, below lift-off)");
   if (speed > 0.0) {
     // Below lift-off the foil terms are linear: one solve.
     run.terms = foils::foil_contributions(s.system, fc, s.z_g);
