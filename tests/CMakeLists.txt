@@ -22,7 +22,7 @@ seakeep_test(core_tests
   LIBS seakeep::core)
 
 seakeep_test(strip_tests
-  SOURCES unit/strip/section_test.cpp unit/strip/frank_test.cpp unit/strip/roll_damping_test.cpp
+  SOURCES unit/strip/section_test.cpp unit/strip/frank_test.cpp unit/strip/roll_damping_test.cpp unit/strip/surge_test.cpp
           validation/frank_semicircle_test.cpp validation/frank_irregular_test.cpp
   LIBS seakeep::strip)
 
@@ -36,7 +36,7 @@ seakeep_test(hullgen_tests
   LIBS seakeep::hullgen)
 
 seakeep_test(strip_theory_tests
-  SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp
+  SOURCES validation/strip_wigley_test.cpp validation/strip_journee_test.cpp validation/roll_damping_effect_test.cpp
   LIBS seakeep::cli_lib)
 
 seakeep_test(acv_kernel_tests

@@ -52,39 +52,55 @@ FoilSetup foil_setup(const CaseFile& c, double x_g, double z_o, double z_g) {
   s.z_g = z_g;
   s.criteria = c.foils->criteria;
   if (c.foils->estimate) s.initial = Eigen::Matrix<double, 6, 1>(c.foils->estimate->data());
-  s.wave_amplitude = c.wave_amplitude;
   s.rho = c.rho;
   s.g = c.g;
   return s;
 }
 
 strip::MotionResponse solve_with_foils(const FoilSetup& s, const strip::StripForces& forces, const strip::MotionSystem& system,
-                                       double speed, double heading, double omega, FoilRun& run) {
+                                       double speed, double heading, double omega, double wave_amplitude,
+                                       const strip::AmplitudeTerms& hull_terms, FoilRun& run) {
   if (!s.active) return strip::solve_motions(forces, system);
   foils::FoilConditions fc;
   fc.omega = omega;
   fc.speed = speed;
   fc.heading = heading;
-  fc.wave_amplitude = s.wave_amplitude;
+  fc.wave_amplitude = wave_amplitude;
   fc.rho = s.rho;
   fc.g = s.g;
+  // The foil tables hold the foils' terms only: the hull's are the last n_hull of each evaluation.
+  std::size_t n_hull = 0;
+  auto keep = [&](strip::QuasiLinearResponse&& q, std::vector<core::ForceContribution> fixed) {
+    run.terms = std::move(fixed);
+    run.terms.insert(run.terms.end(), q.terms.begin(), q.terms.end() - static_cast<std::ptrdiff_t>(n_hull));
+    run.history = std::move(q.history);
+    run.converged = q.converged;
+    return q.response;
+  };
   if (speed > 0.0) {
-    // Below lift-off the foil terms are linear: one solve.
-    run.terms = foils::foil_contributions(s.system, fc, s.z_g);
-    return strip::solve_motions(forces, system, run.terms);
+    // Below lift-off the foil terms are linear: one solve, unless the hull's terms need iterating.
+    std::vector<core::ForceContribution> fixed = foils::foil_contributions(s.system, fc, s.z_g);
+    if (!hull_terms) {
+      run.terms = fixed;
+      return strip::solve_motions(forces, system, fixed);
+    }
+    strip::QuasiLinearResponse q = strip::solve_quasi_linear(forces, system, wave_amplitude, hull_terms, s.criteria, fixed, s.initial);
+    n_hull = q.terms.size();
+    return keep(std::move(q), fixed);
   }
   // Zero speed: the drag terms depend on the motion (report ZERO; THEORY-strip 5.4 driver).
   const strip::AmplitudeTerms terms = [&](const core::Vector6cd& motion) {
     foils::FoilConditions at = fc;
     at.motion = motion;
-    return foils::foil_contributions(s.system, at, s.z_g);
+    std::vector<core::ForceContribution> all = foils::foil_contributions(s.system, at, s.z_g);
+    if (hull_terms) {
+      const auto hull = hull_terms(motion);
+      n_hull = hull.size();
+      all.insert(all.end(), hull.begin(), hull.end());
+    }
+    return all;
   };
-  strip::QuasiLinearResponse q =
-      strip::solve_quasi_linear(forces, system, s.wave_amplitude, terms, s.criteria, {}, s.initial);
-  run.terms = std::move(q.terms);
-  run.history = std::move(q.history);
-  run.converged = q.converged;
-  return q.response;
+  return keep(strip::solve_quasi_linear(forces, system, wave_amplitude, terms, s.criteria, {}, s.initial), {});
 }
 
 FoilTables::FoilTables(const CaseFile& c, const FoilSetup& s)

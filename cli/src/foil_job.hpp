@@ -29,7 +29,7 @@ struct FoilSetup {
   double z_g = 0.0;          // G above O [m]
   strip::QuasiLinearCriteria criteria;
   std::optional<Eigen::Matrix<double, 6, 1>> initial;
-  double wave_amplitude = 1.0, rho = 1025.0, g = 9.80665;
+  double rho = 1025.0, g = 9.80665;
 };
 // x_g, z_o: G's x and the waterline height at G in hull axes; z_g: G above O.
 FoilSetup foil_setup(const CaseFile& c, double x_g, double z_o, double z_g);
@@ -41,8 +41,13 @@ struct FoilRun {
 };
 
 // The motions at one condition with the foils' terms (the bare hull's solve when not active).
+// `hull_terms` (may be empty) are the hull's own amplitude-dependent terms (viscous roll damping):
+// they join the foils' in one quasi-linear iteration at the foils' criteria, at zero speed with
+// the foils' drag terms, at forward speed with the foils' (linear) terms fixed. wave_amplitude [m]
+// is the condition's (conditions.wave_amplitude or the wave slope's).
 strip::MotionResponse solve_with_foils(const FoilSetup& s, const strip::StripForces& forces, const strip::MotionSystem& system,
-                                       double speed, double heading, double omega, FoilRun& run);
+                                       double speed, double heading, double omega, double wave_amplitude,
+                                       const strip::AmplitudeTerms& hull_terms, FoilRun& run);
 
 class FoilTables {
  public:

@@ -12,6 +12,7 @@
 #include "foil_job.hpp"
 #include "hull_to_strip.hpp"
 #include "output.hpp"
+#include "roll_damping_model.hpp"
 #include "seakeep/core/atomic_file.hpp"
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
@@ -47,7 +48,12 @@ struct Condition {
   double speed, heading, omega;
   strip::StripForces forces;
   strip::MotionResponse motion;
-  FoilRun foil;
+  // Viscous roll damping (when the case has some): the wave amplitude used, the roll amplitude the
+  // damping was evaluated at, the quasi-linear iteration's count and outcome.
+  double wave_amplitude = 0.0, roll_amplitude = 0.0;
+  int iterations = 0;
+  bool converged = true;
+  FoilRun foil{};  // foils down: their terms and iteration (foil_job.hpp)
 };
 
 // WAMIT numeric files (FORMATS.md; WAMIT manual ch. 3) for zero speed, ULEN = 1 m, so the
@@ -69,15 +75,15 @@ void write_wamit(const std::vector<Condition>& conditions, const strip::MotionSy
     const double per = 2.0 * core::kPi / k.omega;
     if (std::find(done_periods.begin(), done_periods.end(), per) == done_periods.end()) {
       done_periods.push_back(per);
-      for (int i = 1; i < 6; ++i)
-        for (int j = 1; j < 6; ++j) {
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
           const double a = k.forces.added_mass(i, j) / c.rho, b = k.forces.damping(i, j) / (c.rho * k.omega);
           if (a == 0.0 && b == 0.0) continue;
           std::snprintf(line, sizeof line, "%14.6E %5d %5d %14.6E %14.6E\n", per, i + 1, j + 1, a, b);
           one << line;
         }
     }
-    for (int i = 1; i < 6; ++i) {
+    for (int i = 0; i < 6; ++i) {
       const std::complex<double> x = k.forces.excitation(i) / (c.rho * c.g), r = k.motion.motion(i);
       std::snprintf(line, sizeof line, "%14.6E %10.4f %5d %14.6E %10.4f %14.6E %14.6E\n", per, degrees(k.heading), i + 1,
                     std::abs(x), degrees(std::arg(x)), x.real(), x.imag());
@@ -108,7 +114,7 @@ std::string json_number(double v) { return std::isfinite(v) ? csv_number(v) : "n
 
 }  // namespace
 
-RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void(int, int)>& progress) {
+RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progress) {
   using clock = std::chrono::steady_clock;
   RaoOutputs out;
   const hullgen::Hull hull = load_hull(c);
@@ -143,7 +149,13 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   dbo.frank.rho = c.rho;
   dbo.frank.g = c.g;
   dbo.threads = threads;
-  for (int i = 0; i < c.frequencies; ++i) dbo.omega_grid.push_back(lo + (hi - lo) * i / (c.frequencies - 1));
+  if (progress) dbo.progress = [&progress](int done, int total) { progress(done, total, "sections"); };
+  // Geometric spacing: sectional coefficients change fastest at low frequency and approach their
+  // high-frequency limits slowly; against a 256-point reference on the rao_bench case, 64 geometric
+  // points interpolate the RAOs to 5.7e-4 of each curve's peak (64 uniform: 9.9e-4) and skip many
+  // costly high-frequency (lid) solves.
+  for (int i = 0; i < c.frequencies; ++i)
+    dbo.omega_grid.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (c.frequencies - 1)));
   const auto t0 = clock::now();
   const strip::SectionDatabase db(strip_stations(hull, position, x_g), dbo);
   const auto t1 = clock::now();
@@ -153,6 +165,16 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   system.mass = strip::mass_matrix({hydro.displacement + foil_mass(c), zg, c.kxx, c.kyy, c.kzz, 0.0});
   system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
   system.roll_damping_fraction = c.roll_damping_fraction;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      system.external_damping(i, j) = c.external_damping[i][j];
+      system.external_stiffness(i, j) = c.external_stiffness[i][j];
+    }
+  const RollDampingModel roll(c, hull, position, hydro, x_g);
+  strip::QuasiLinearCriteria criteria;
+  criteria.relative.fill(c.iteration_tolerance);
+  criteria.max_iterations = c.iteration_max;
+  criteria.relaxation = c.iteration_relaxation;
   const FoilSetup foil = foil_setup(c, x_g, position.waterline_z(x_g), zg);
   strip::StripOptions so;
   so.rho = c.rho;
@@ -169,22 +191,63 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   std::vector<Condition> conditions;
   for (double u : c.speeds)
     for (double mu : c.headings)
-      for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}, {}});
+      for (double w : c.omegas) conditions.push_back({u, mu, w, {}, {}});
   const int total = static_cast<int>(conditions.size());
+  const int waves = static_cast<int>(c.headings.size() * c.omegas.size());  // conditions of one speed
   const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<int> next{0}, done{0};
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned id) {
     try {
-      for (int i; (i = next.fetch_add(1)) < total;) {
-        Condition& k = conditions[i];
-        k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so);
-        k.motion = solve_with_foils(foil, k.forces, system, k.speed, k.heading, k.omega, k.foil);
-        ++done;
+      // One work item per (heading, frequency): the station data of that wave are built once and
+      // shared by all speeds (both signs of sin mu, for overtaking following seas).
+      for (int p; (p = next.fetch_add(1)) < waves;) {
+        strip::WaveCache cache[2];
+        for (std::size_t s = 0; s < c.speeds.size(); ++s) {
+          Condition& k = conditions[s * waves + p];
+          const double kw = k.omega * k.omega / c.g, we = k.omega - kw * k.speed * std::cos(k.heading);
+          strip::WaveCache& wave = cache[we < 0.0 ? 1 : 0];
+          if (wave.stations.empty()) wave = db.wave_cache(kw, (we < 0.0 ? -1.0 : 1.0) * std::sin(k.heading));
+          k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so, &wave);
+          k.wave_amplitude = c.wave_slope > 0.0 ? c.wave_slope / k.forces.wavenumber : c.wave_amplitude;
+          if (foil.active) {
+            // Foils down: their terms and the hull's viscous roll damping in one quasi-linear
+            // iteration, at the foils' criteria (foil_job.hpp).
+            strip::AmplitudeTerms hull_terms;
+            if (roll.active())
+              hull_terms = [&](const strip::Vector6cd& m) {
+                return std::vector<core::ForceContribution>{
+                    roll.contribution(k.forces.omega_e, k.speed, roll.amplitude_dependent() ? std::abs(m(3)) : 0.0)};
+              };
+            k.motion = solve_with_foils(foil, k.forces, system, k.speed, k.heading, k.omega, k.wave_amplitude, hull_terms, k.foil);
+            k.iterations = static_cast<int>(k.foil.history.size());
+            k.converged = k.foil.converged;
+            k.roll_amplitude = k.foil.history.empty() ? std::abs(k.motion.motion(3)) * k.wave_amplitude
+                                                      : k.foil.history.back().estimated(3);
+          } else if (roll.amplitude_dependent()) {
+            // THEORY-strip 5.4: iterate the equivalent-linear roll damping on the roll amplitude.
+            const auto terms = [&](const strip::Vector6cd& m) {
+              return std::vector<core::ForceContribution>{roll.contribution(k.forces.omega_e, k.speed, std::abs(m(3)))};
+            };
+            const auto q = strip::solve_quasi_linear(k.forces, system, k.wave_amplitude, terms, criteria);
+            k.motion = q.response;
+            k.roll_amplitude = q.history.back().estimated(3);
+            k.iterations = static_cast<int>(q.history.size());
+            k.converged = q.converged;
+          } else if (roll.active()) {
+            const core::ForceContribution linear = roll.contribution(k.forces.omega_e, k.speed, 0.0);
+            k.motion = strip::solve_motions(k.forces, system, {&linear, 1});
+            k.roll_amplitude = std::abs(k.motion.motion(3)) * k.wave_amplitude;
+          } else {
+            k.motion = strip::solve_motions(k.forces, system);
+          }
+          ++done;
+        }
+        if (id == 0 && progress) progress(done, total, "conditions");
       }
     } catch (...) {
       errors[id] = std::current_exception();
-      next = total;
+      next = waves;
     }
   };
   std::vector<std::thread> pool;
@@ -193,7 +256,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
   for (auto& t : pool) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
-  if (progress) progress(done.load(), total);
+  if (progress) progress(total, total, "conditions");
   FoilTables foil_tables(c, foil);
   for (const Condition& k : conditions) {
     foil_tables.add(k.speed, k.heading, k.omega, k.forces, system, k.motion, k.foil);
@@ -201,7 +264,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
     const strip::MotionResponse& m = k.motion;
     const std::string head = csv_number(k.speed) + "," + csv_number(degrees(k.heading)) + "," + csv_number(k.omega) + "," +
                              csv_number(f.omega_e) + ",";
-    for (int j = 1; j < 6; ++j) {
+    for (int j = 0; j < 6; ++j) {
       const std::complex<double> v = m.motion(j);
       const bool rotation = j >= 3;
       rao << head << kModes[j] << ',' << csv_number(std::abs(v)) << ',' << csv_number(phase_deg(v)) << ','
@@ -209,7 +272,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
           << (rotation ? "per_wave_slope" : "per_wave_amplitude") << ',' << (f.clipped ? 1 : 0) << '\n';
       exc << head << kModes[j] << ',' << csv_number(f.excitation(j).real()) << ',' << csv_number(f.excitation(j).imag())
           << ',' << csv_number(std::abs(f.excitation(j))) << ',' << csv_number(phase_deg(f.excitation(j))) << '\n';
-      for (int kk = 1; kk < 6; ++kk)
+      for (int kk = 0; kk < 6; ++kk)
         if (f.added_mass(j, kk) != 0.0 || f.damping(j, kk) != 0.0)
           coef << head << j + 1 << ',' << kk + 1 << ',' << csv_number(f.added_mass(j, kk)) << ','
                << csv_number(f.damping(j, kk)) << '\n';
@@ -242,6 +305,27 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       }
     }
   }
+  // Viscous roll damping per condition: the components at the roll amplitude they were evaluated at.
+  std::ostringstream rd;
+  if (roll.active()) {
+    rd << "speed,heading,omega,omega_e,wave_amplitude,roll_amplitude,b44_potential,friction,eddy,lift,"
+          "bilge_keel_normal,bilge_keel_hull,user,viscous_total,iterations,converged\n";
+    int failed = 0;
+    for (const Condition& k : conditions) {
+      const RollDampingBreakdown b = roll.at(k.forces.omega_e, k.speed, k.roll_amplitude);
+      rd << csv_number(k.speed) << ',' << csv_number(degrees(k.heading)) << ',' << csv_number(k.omega) << ','
+         << csv_number(k.forces.omega_e) << ',' << csv_number(k.wave_amplitude) << ',' << csv_number(k.roll_amplitude) << ','
+         << csv_number(k.forces.damping(3, 3)) << ',' << csv_number(b.ikeda.friction) << ',' << csv_number(b.ikeda.eddy)
+         << ',' << csv_number(b.ikeda.lift) << ',' << csv_number(b.ikeda.bilge_keel_normal) << ','
+         << csv_number(b.ikeda.bilge_keel_hull) << ',' << csv_number(b.user) << ',' << csv_number(b.total()) << ','
+         << k.iterations << ',' << (k.converged ? 1 : 0) << '\n';
+      if (!k.converged) ++failed;
+    }
+    if (failed > 0)
+      out.warnings.push_back("roll-damping iteration did not converge in " + std::to_string(c.iteration_max) +
+                             " iterations for " + std::to_string(failed) + " of " + std::to_string(conditions.size()) +
+                             " conditions (converged = 0 in roll_damping.csv)");
+  }
   foil_tables.finish(out);
   const auto t2 = clock::now();
   out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
@@ -249,8 +333,8 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
 
   std::ostringstream js;
   js << "{\n  \"conventions\": \"SI; ship axes x forward, y port, z up; origin O in the waterplane above G; "
-        "time factor exp(+i omega t); phases in degrees, leads relative to the wave crest at O; surge not computed "
-        "(strip theory)\",\n";
+        "time factor exp(+i omega t); phases in degrees, leads relative to the wave crest at O; surge from the "
+        "estimates of docs/conventions.md (Froude-Krylov, spheroid added mass, long-wave diffraction)\",\n";
   js << "  \"draft\": " << json_number(position.draft) << ",\n  \"trim_deg\": " << json_number(degrees(position.trim))
      << ",\n  \"x_ref\": " << json_number(x_ref) << ",\n  \"x_g\": " << json_number(x_g) << ",\n  \"kg\": "
      << json_number(c.kg) << ",\n";
@@ -281,6 +365,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const std::function<void
       out.files["coefficients.csv"] = coef.str();
       out.files["excitation.csv"] = exc.str();
       if (!c.points.empty()) out.files["points.csv"] = pts.str();
+      if (roll.active()) out.files["roll_damping.csv"] = rd.str();
     } else if (f == "json") {
       out.files["hydrostatics.json"] = js.str();
     } else if (f == "wamit") {

@@ -7,8 +7,11 @@
 #include <optional>
 #include <thread>
 
+#include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/core/quadrature.hpp"
 #include "seakeep/strip/section_offsets.hpp"
+#include "seakeep/strip/surge.hpp"
 
 namespace seakeep::strip {
 
@@ -33,18 +36,40 @@ SectionDatabase::SectionDatabase(std::vector<StripStation> stations, DatabaseOpt
     check_section_offsets(off, "station x = " + std::to_string(stations_[i].x));
     data_[i].solver = std::make_unique<FrankSolver>(polyline_section(off, "station"), options_.frank);
   }
+  // Volume and the surge added-mass estimate: Lamb's spheroid of the station range's length and
+  // the diameter of the largest double-body section, pi D^2 / 4 = 2 A_max (strip/surge.hpp).
+  if (stations_.size() >= 2) {
+    std::vector<double> xs, areas, moments;
+    double a_max = 0.0;
+    for (const auto& st : stations_) {
+      const SurgePressure s0 = st.offsets.empty() ? SurgePressure{} : strip::surge_pressure(st.offsets, 0.0, 0.0);
+      xs.push_back(st.x);
+      areas.push_back(s0.area);
+      moments.push_back(s0.moment);
+      a_max = std::max(a_max, s0.area);
+    }
+    volume_ = core::integrate_samples(xs, areas);
+    if (volume_ > 0.0) centroid_z_ = core::integrate_samples(xs, moments) / volume_;
+    const double length = xs.back() - xs.front(), diameter = std::sqrt(8.0 * a_max / core::kPi);
+    if (volume_ > 0.0 && length > diameter)
+      surge_added_mass_ = spheroid_surge_coefficient(length / diameter) * options_.frank.rho * volume_;
+  }
   // Parallel over stations: a solver's caches are filled by one thread only; every result has its
   // own slot, so the outcome does not depend on the thread count.
   const unsigned threads = options_.threads > 0 ? static_cast<unsigned>(options_.threads)
                                                 : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
   std::vector<std::exception_ptr> errors(threads);
   auto work = [&](unsigned id) {
     try {
       for (std::size_t i; (i = next.fetch_add(1)) < data_.size();) {
-        if (!data_[i].solver) continue;
-        data_[i].solutions.reserve(grid.size());
-        for (double w : grid) data_[i].solutions.push_back(data_[i].solver->solve_with_potentials(w));
+        if (data_[i].solver) {
+          data_[i].solutions.reserve(grid.size());
+          for (double w : grid) data_[i].solutions.push_back(data_[i].solver->solve_with_potentials(w));
+        }
+        ++done;
+        if (id == 0 && options_.progress) options_.progress(done, static_cast<int>(data_.size()));
       }
     } catch (...) {
       errors[id] = std::current_exception();
@@ -64,11 +89,29 @@ SectionDatabase::SectionDatabase(SectionDatabase&&) noexcept = default;
 
 bool SectionDatabase::wet(int i) const { return static_cast<bool>(data_[i].solver); }
 
+
 const SectionCoefficients& SectionDatabase::grid_coefficients(int i, int frequency) const {
   return data_[i].solutions.at(frequency).coefficients();
 }
 
+WaveCache SectionDatabase::wave_cache(double k, double sin_mu) const {
+  WaveCache c{k, sin_mu, std::vector<StationWave>(data_.size())};
+  for (std::size_t i = 0; i < data_.size(); ++i) {
+    const Station& s = data_[i];
+    if (!s.solver) continue;
+    c.stations[i] = {s.solver->incident_weights(k, sin_mu), s.solver->froude_krylov(k, sin_mu),
+                     strip::surge_pressure(stations_[i].offsets, k, sin_mu)};
+  }
+  return c;
+}
+
 SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu) const {
+  if (!wet(i)) return SectionTerms{};
+  const Station& s = data_[i];
+  return terms(i, omega, {s.solver->incident_weights(k, sin_mu), s.solver->froude_krylov(k, sin_mu), {}});
+}
+
+SectionTerms SectionDatabase::terms(int i, double omega, const StationWave& wave) const {
   SectionTerms t{};
   const Station& s = data_[i];
   if (!s.solver) return t;
@@ -84,7 +127,7 @@ SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu
     for (int b = 0; b < 4; ++b)
       if (b != a) weight[a] *= (w - grid[j0 + b]) / (grid[j0 + a] - grid[j0 + b]);
   }
-  const IncidentWeights weights = s.solver->incident_weights(k, sin_mu);
+  const IncidentWeights& weights = wave.weights;
   // Added mass and damping are interpolated separately (smooth in omega), then c = a - i b / w.
   double a[5] = {0, 0, 0, 0, 0}, b[5] = {0, 0, 0, 0, 0};
   for (int p = 0; p < 4; ++p) {
@@ -104,7 +147,7 @@ SectionTerms SectionDatabase::terms(int i, double omega, double k, double sin_mu
   // c24 = c42 by Green's theorem; the two computed values differ by discretisation error only, so
   // their mean is used for both (keeps the zero-speed matrices exactly symmetric).
   t.c24 = t.c42 = cd(0.5 * (a[3] + a[4]), -0.5 * (b[3] + b[4]) / w);
-  t.froude_krylov = s.solver->froude_krylov(k, sin_mu);
+  t.froude_krylov = wave.froude_krylov;
   return t;
 }
 

@@ -34,7 +34,7 @@ Matrix36cd kinematic_map_derivative() {
 }  // namespace
 
 StripForces strip_forces(const SectionDatabase& db, double omega, double speed, double heading,
-                         const StripOptions& o) {
+                         const StripOptions& o, const WaveCache* wave) {
   StripForces out;
   out.omega = omega;
   const double k = omega * omega / o.g;  // deep water
@@ -53,6 +53,12 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
   const cd iw(0.0, we);
   const Matrix36cd tp = kinematic_map_derivative();
 
+  WaveCache local;
+  if (!wave || wave->k != k || wave->sin_mu != sin_mu) {
+    local = db.wave_cache(k, sin_mu);
+    wave = &local;
+  }
+
   const int n = db.size();
   std::vector<double> xs(n);
   std::vector<Matrix6cd> k_integrand(n);
@@ -67,7 +73,7 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
     h_integrand[i].setZero();
     if (!db.wet(i)) continue;
     if (aft < 0) aft = i;
-    const SectionTerms t = db.terms(i, we, k, sin_mu);
+    const SectionTerms t = db.terms(i, we, wave->stations[i]);
     Matrix3cd c = Matrix3cd::Zero();
     c(0, 0) = t.c22;
     c(0, 2) = t.c24;
@@ -85,6 +91,12 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
       h(m) = iw * (h_sign * cd(0.0, -o.rho * omega) * ex * t.incident[m]);
     }
     fk_integrand[i] = tm.transpose() * fk;
+    // Surge Froude-Krylov (strip/surge.hpp): i k cos(mu) rho g S E_x, conjugated with the wave,
+    // and its moment about O in pitch (S_z).
+    const cd surge_factor(0.0, (conjugate ? -1.0 : 1.0) * k * cos_mu * o.rho * o.g);
+    const SurgePressure& sp = wave->stations[i].surge;
+    fk_integrand[i](0) = surge_factor * sp.area * ex;
+    fk_integrand[i](4) += surge_factor * sp.moment * ex;
     h_integrand[i] = (tm + (u / iw) * tp).transpose() * h;
     if (i == aft && o.transom_terms) {
       transom_k = u * tm.transpose() * c * (iw * tm - u * tp);
@@ -112,6 +124,18 @@ StripForces strip_forces(const SectionDatabase& db, double omega, double speed, 
   out.damping = -we * c6.imag();
   out.froude_krylov = fk_total;
   out.excitation = fk_total + h_total;
+  // Surge: spheroid added mass acting at the centroid depth z_c and the long-wave diffraction
+  // estimate F1_D = a11 / (rho V) F1_FK (strip/surge.hpp).
+  const double a11 = db.surge_added_mass(), zc = db.centroid_z();
+  out.added_mass(0, 0) += a11;
+  out.added_mass(0, 4) += a11 * zc;
+  out.added_mass(4, 0) += a11 * zc;
+  out.added_mass(4, 4) += a11 * zc * zc;
+  if (db.volume() > 0.0) {
+    const cd f1_d = fk_total(0) * (a11 / (o.rho * db.volume()));
+    out.excitation(0) += f1_d;
+    out.excitation(4) += zc * f1_d;
+  }
   return out;
 }
 

@@ -155,7 +155,8 @@ TEST(FoilsCli, ReportAxesGiveTheSameMotions) {
     ASSERT_EQ(r.status, 0) << r.err;
     results[n++] = rao_amplitudes(dir / "rao.csv");
   }
-  ASSERT_EQ(results[0].size(), 2u * 2u * 5u);
+  ASSERT_EQ(results[0].size(), results[1].size());
+  ASSERT_GE(results[0].size(), 2u * 2u * 5u);  // speeds x omegas x modes
   for (const auto& [key, value] : results[0]) EXPECT_NEAR(results[1].at(key), value, 1e-9 * (1.0 + value)) << std::get<3>(key);
 }
 

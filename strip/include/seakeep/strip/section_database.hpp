@@ -6,9 +6,11 @@
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <vector>
 
 #include "seakeep/strip/frank.hpp"
+#include "seakeep/strip/surge.hpp"
 
 namespace seakeep::strip {
 
@@ -21,6 +23,8 @@ struct DatabaseOptions {
   FrankOptions frank;                    // roll axis: keep 0 (roll about O in the waterline)
   std::vector<double> omega_grid;        // increasing encounter frequencies [rad/s], >= 4 values
   int threads = 0;                       // 0: hardware concurrency
+  // progress(stations done, stations): called from the constructing thread only.
+  std::function<void(int, int)> progress;
 };
 
 // Sectional quantities at one station and frequency (section axes, per unit length).
@@ -28,6 +32,18 @@ struct SectionTerms {
   std::complex<double> c22, c33, c44, c24, c42;  // complex added mass a - i b / omega
   std::array<std::complex<double>, 3> incident;  // I_j (sway, heave, roll), SectionSolution
   std::array<std::complex<double>, 3> froude_krylov;  // f_j / E_x per unit wave amplitude
+};
+
+// What an incident wave (k, sin mu) needs from each station, independent of the frequency grid:
+// computed once per wave and shared by every speed (strip_forces' `wave` argument).
+struct StationWave {
+  IncidentWeights weights;
+  std::array<std::complex<double>, 3> froude_krylov{};
+  SurgePressure surge;
+};
+struct WaveCache {
+  double k = 0.0, sin_mu = 0.0;
+  std::vector<StationWave> stations;  // one per station (empty entries for dry ones)
 };
 
 class SectionDatabase {
@@ -42,14 +58,22 @@ class SectionDatabase {
   const std::vector<double>& omega_grid() const { return options_.omega_grid; }
   // Interpolated terms at encounter frequency omega > 0 for the incident wave (k, sin mu).
   SectionTerms terms(int i, double omega, double k, double sin_mu) const;
+  SectionTerms terms(int i, double omega, const StationWave& wave) const;
+  WaveCache wave_cache(double k, double sin_mu) const;
   // Coefficients at a grid frequency (for output and tests).
   const SectionCoefficients& grid_coefficients(int i, int frequency) const;
+  // Surge (strip/surge.hpp): the displaced volume [m^3], the depth of its centroid below the
+  // waterline (z, negative) [m] and the spheroid surge added mass [kg].
+  double volume() const { return volume_; }
+  double centroid_z() const { return centroid_z_; }
+  double surge_added_mass() const { return surge_added_mass_; }
 
  private:
   struct Station;
   std::vector<StripStation> stations_;
   DatabaseOptions options_;
   std::vector<Station> data_;
+  double volume_ = 0.0, centroid_z_ = 0.0, surge_added_mass_ = 0.0;
 };
 
 }  // namespace seakeep::strip
