@@ -7,6 +7,7 @@ add_library(seakeep_cli_lib STATIC
   src/rao_job.cpp
   src/roll_damping_model.cpp
   src/hull_to_strip.cpp
+  src/hull_source.cpp
   src/output.cpp
   src/foil_case.cpp
   src/foil_job.cpp)

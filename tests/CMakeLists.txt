@@ -68,6 +68,15 @@ seakeep_test(kernel_cli_tests
   LIBS seakeep::acv_kernel)
 add_dependencies(kernel_cli_tests seakeep)
 
+# hullgen meshes (issue 3, mesh half): STL/OBJ/OFF reading and checks, slicing, mesh hydrostatics, export
+seakeep_test(hullgen_mesh_tests
+  SOURCES unit/hullgen/mesh_test.cpp
+  LIBS seakeep::hullgen)
+seakeep_test(hull_mesh_cli_tests
+  SOURCES regression/hull_mesh_cli_test.cpp
+  LIBS seakeep::core)
+add_dependencies(hull_mesh_cli_tests seakeep)
+
 # foils (issue 5): Theodorsen/Sears against mpmath and the shared table, element terms by hand and
 # by identity, the spanwise closed forms against quadrature (they include the part's src/ header).
 seakeep_test(foils_tests
