@@ -93,3 +93,17 @@ seakeep_test(compare_tests
 add_dependencies(compare_tests seakeep)
 set_tests_properties(compare_tests PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_fontconfig.supp")
+
+# foils (issue 5): Theodorsen/Sears against mpmath and the shared table, element terms by hand and
+# by identity, the spanwise closed forms against quadrature (they include the part's src/ header).
+seakeep_test(foils_tests
+  SOURCES unit/foils/theodorsen_test.cpp unit/foils/foil_terms_test.cpp unit/foils/span_integrals_test.cpp
+  LIBS seakeep::foils)
+target_include_directories(foils_tests PRIVATE ${PROJECT_SOURCE_DIR}/foils/src)
+seakeep_test(foils_validation_tests
+  SOURCES validation/foil_strut_cw_test.cpp
+  LIBS seakeep::foils seakeep::strip)
+seakeep_test(foils_cli_tests
+  SOURCES regression/foils_cli_test.cpp
+  LIBS seakeep::core)
+add_dependencies(foils_cli_tests seakeep)

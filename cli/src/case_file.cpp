@@ -13,6 +13,7 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/validate.hpp"
 #include "seakeep/hullgen/offsets_file.hpp"
+#include "foil_case_toml.hpp"
 #include "seakeep/hullgen/offsets_io.hpp"
 
 namespace seakeep::cli {
@@ -130,7 +131,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
                      "TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root);
-  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "external", "output"});
+  r.only(root, "", {"hull", "loading", "conditions", "fluid", "sections", "strip", "damping", "external", "output", "foils"});
   CaseFile c;
   c.path = path;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -382,6 +383,7 @@ CaseFile parse_case_text(const std::string& text, const std::string& path) {
       }
     }
   }
+  c.foils = parse_foil_case(root, path);
   return c;
 }
 

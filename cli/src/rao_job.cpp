@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "foil_job.hpp"
 #include "hull_source.hpp"
 #include "hull_to_strip.hpp"
 #include "output.hpp"
@@ -63,6 +64,7 @@ struct Condition {
   double wave_amplitude = 0.0, roll_amplitude = 0.0;
   int iterations = 0;
   bool converged = true;
+  FoilRun foil{};  // foils down: their terms and iteration (foil_job.hpp)
 };
 
 // WAMIT numeric files (FORMATS.md; WAMIT manual ch. 3) for zero speed, ULEN = 1 m, so the
@@ -129,7 +131,10 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
   const hullgen::Hull hull = load_hull(c);
   const double x_ref = 0.5 * (hull.x_aft() + hull.x_fore());
   hullgen::FloatingPosition position{c.draft.value_or(0.0), c.trim, x_ref};
-  if (c.displacement) position = hullgen::solve_equilibrium(hull, *c.displacement, *c.lcg, c.rho, x_ref);
+  if (c.displacement) {
+    const auto [hull_displacement, hull_lcg] = hull_loading(c);  // the foils' buoyancy carries its share
+    position = hullgen::solve_equilibrium(hull, hull_displacement, hull_lcg, c.rho, x_ref);
+  }
   const hullgen::Hydrostatics hydro = hullgen::compute_hydrostatics(hull, position, c.rho, c.kg);
   const double x_g = c.lcg.value_or(hydro.lcb);
   if (hydro.gmt < 0.0)
@@ -168,7 +173,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
 
   strip::MotionSystem system;
   const double zg = c.kg - position.waterline_z(x_g);
-  system.mass = strip::mass_matrix({hydro.displacement, zg, c.kxx, c.kyy, c.kzz, 0.0});
+  system.mass = strip::mass_matrix({hydro.displacement + foil_mass(c), zg, c.kxx, c.kyy, c.kzz, 0.0});
   system.restoring = hullgen::restoring_matrix(hull, position, c.rho, c.g, c.kg, x_g);
   system.roll_damping_fraction = c.roll_damping_fraction;
   for (int i = 0; i < 6; ++i)
@@ -181,6 +186,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
   criteria.relative.fill(c.iteration_tolerance);
   criteria.max_iterations = c.iteration_max;
   criteria.relaxation = c.iteration_relaxation;
+  const FoilSetup foil = foil_setup(c, x_g, position.waterline_z(x_g), zg);
   strip::StripOptions so;
   so.rho = c.rho;
   so.g = c.g;
@@ -215,7 +221,21 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
           if (wave.stations.empty()) wave = db.wave_cache(kw, (we < 0.0 ? -1.0 : 1.0) * std::sin(k.heading));
           k.forces = strip::strip_forces(db, k.omega, k.speed, k.heading, so, &wave);
           k.wave_amplitude = c.wave_slope > 0.0 ? c.wave_slope / k.forces.wavenumber : c.wave_amplitude;
-          if (roll.amplitude_dependent()) {
+          if (foil.active) {
+            // Foils down: their terms and the hull's viscous roll damping in one quasi-linear
+            // iteration, at the foils' criteria (foil_job.hpp).
+            strip::AmplitudeTerms hull_terms;
+            if (roll.active())
+              hull_terms = [&](const strip::Vector6cd& m) {
+                return std::vector<core::ForceContribution>{
+                    roll.contribution(k.forces.omega_e, k.speed, roll.amplitude_dependent() ? std::abs(m(3)) : 0.0)};
+              };
+            k.motion = solve_with_foils(foil, k.forces, system, k.speed, k.heading, k.omega, k.wave_amplitude, hull_terms, k.foil);
+            k.iterations = static_cast<int>(k.foil.history.size());
+            k.converged = k.foil.converged;
+            k.roll_amplitude = k.foil.history.empty() ? std::abs(k.motion.motion(3)) * k.wave_amplitude
+                                                      : k.foil.history.back().estimated(3);
+          } else if (roll.amplitude_dependent()) {
             // THEORY-strip 5.4: iterate the equivalent-linear roll damping on the roll amplitude.
             const auto terms = [&](const strip::Vector6cd& m) {
               return std::vector<core::ForceContribution>{roll.contribution(k.forces.omega_e, k.speed, std::abs(m(3)))};
@@ -248,7 +268,9 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   if (progress) progress(total, total, "conditions");
+  FoilTables foil_tables(c, foil);
   for (const Condition& k : conditions) {
+    foil_tables.add(k.speed, k.heading, k.omega, k.forces, system, k.motion, k.foil);
     const strip::StripForces& f = k.forces;
     const strip::MotionResponse& m = k.motion;
     const std::string head = csv_number(k.speed) + "," + csv_number(degrees(k.heading)) + "," + csv_number(k.omega) + "," +
@@ -315,6 +337,7 @@ RaoOutputs run_rao_case(const CaseFile& c, int threads, const RaoProgress& progr
                              " iterations for " + std::to_string(failed) + " of " + std::to_string(conditions.size()) +
                              " conditions (converged = 0 in roll_damping.csv)");
   }
+  foil_tables.finish(out);
   const auto t2 = clock::now();
   out.seconds_database = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_solve = std::chrono::duration<double>(t2 - t1).count();
