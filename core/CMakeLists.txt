@@ -4,6 +4,7 @@ seakeep_part(core
   src/csv.cpp
   src/error.cpp
   src/expint.cpp
+  src/toml_text.cpp
   src/frequency.cpp
   src/quadrature.cpp
   src/validate.cpp

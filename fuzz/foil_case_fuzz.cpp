@@ -7,13 +7,18 @@
 
 #include "foil_case_toml.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/core/toml_text.hpp"
 #include "seakeep/foils/foil_terms.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   toml::table root;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    root = toml::parse(std::string_view(reinterpret_cast<const char*>(data), size), std::string_view("fuzz.toml"));
+    seakeep::core::check_toml_ascii(text, "fuzz.toml");  // as case_file.cpp does before toml++
+    root = toml::parse(text, std::string_view("fuzz.toml"));
   } catch (const toml::parse_error&) {
+    return 0;
+  } catch (const seakeep::core::InputError&) {
     return 0;
   }
   try {

@@ -18,7 +18,7 @@ function(seakeep_test name)
 endfunction()
 
 seakeep_test(core_tests
-  SOURCES unit/core/expint_test.cpp unit/core/frequency_test.cpp unit/core/csv_test.cpp
+  SOURCES unit/core/expint_test.cpp unit/core/frequency_test.cpp unit/core/csv_test.cpp unit/core/toml_text_test.cpp
   LIBS seakeep::core)
 
 seakeep_test(strip_tests

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "seakeep/core/error.hpp"
+#include "seakeep/core/toml_text.hpp"
 
 namespace seakeep::acv_kernel {
 namespace {
@@ -58,6 +59,7 @@ std::vector<double> grid(const toml::table& t, const char* key, const std::strin
 TableSpec parse_table_config(const std::string& text, const std::string& source) {
   toml::table root;
   try {
+    core::check_toml_ascii(text, std::string(source));
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     throw core::InputError(core::file_line(source, static_cast<long>(e.source().begin.line)), "toml",

@@ -11,6 +11,7 @@
 
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
+#include "seakeep/core/toml_text.hpp"
 #include "seakeep/core/validate.hpp"
 #include "seakeep/hullgen/offsets_file.hpp"
 #include "foil_case_toml.hpp"
@@ -125,6 +126,7 @@ CaseFile read_case_file(const std::string& path) {
 CaseFile parse_case_text(const std::string& text, const std::string& path) {
   toml::table root;
   try {
+    core::check_toml_ascii(text, path);
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(core::file_line(path, static_cast<long>(e.source().begin.line)), "",
