@@ -51,6 +51,29 @@ Hull wigley_table(const WigleyParameters& p, int stations, int waterlines) {
 
 double rel(double a, double b) { return std::abs(a / b - 1.0); }
 
+// The waterplane area and second moments (about the centreline, and about the centre of
+// flotation) straight from the top row of a table of equally spaced stations by Simpson's rule:
+// the efficient estimate from that row alone (each point weighted by its interval), hence the
+// floor of the scatter of any estimate that does not borrow from the rows below.
+struct WaterplaneMoments {
+  double area, it, il;
+};
+WaterplaneMoments simpson_waterplane(const Hull& table) {
+  const std::size_t n = table.stations.size();  // odd: an even number of intervals
+  const double h = (table.stations.back().x - table.stations.front().x) / static_cast<double>(n - 1);
+  double area = 0.0, moment = 0.0, it = 0.0, ix = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = (i == 0 || i + 1 == n ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * h / 3.0;
+    const double x = table.stations[i].x, y = table.stations[i].points.back().y;
+    area += 2.0 * w * y;
+    moment += 2.0 * w * y * x;
+    it += 2.0 / 3.0 * w * y * y * y;
+    ix += 2.0 * w * y * x * x;
+  }
+  const double lcf = moment / area;
+  return {area, it, ix - area * lcf * lcf};
+}
+
 }  // namespace
 
 // Ten fixed seeds rather than one, so that the tolerances are statistics of the method and not
@@ -62,6 +85,7 @@ TEST(Fairing, NoisyWigleyIsFittedAtTheNoiseLevelWithExactHydrostatics) {
     p.alpha = alpha;
     const test::WigleyExact e = test::wigley_exact(p);
     double mean_awp = 0.0, mean_bmt = 0.0, mean_bml = 0.0;
+    double fit2[3] = {0.0, 0.0, 0.0}, row2[3] = {0.0, 0.0, 0.0};
     const int seeds = 10;
     for (int seed = 1; seed <= seeds; ++seed) {
       SCOPED_TRACE("alpha " + std::to_string(alpha) + " seed " + std::to_string(seed));
@@ -109,10 +133,23 @@ TEST(Fairing, NoisyWigleyIsFittedAtTheNoiseLevelWithExactHydrostatics) {
       EXPECT_LT(rel(h.waterplane_area, e.awp), 5e-3);
       EXPECT_LT(rel(h.bmt, e.it / e.volume), 1.5e-2);
       EXPECT_LT(rel(h.bml, e.il / e.volume), 6e-3);
+      const double fit[3] = {h.waterplane_area / e.awp - 1.0, h.it / e.it - 1.0, h.il / e.il - 1.0};
+      const WaterplaneMoments raw = simpson_waterplane(noisy);
+      const double row[3] = {raw.area / e.awp - 1.0, raw.it / e.it - 1.0, raw.il / e.il - 1.0};
+      for (int k = 0; k < 3; ++k) {
+        fit2[k] += fit[k] * fit[k] / seeds;
+        row2[k] += row[k] * row[k] / seeds;
+      }
       mean_awp += (h.waterplane_area / e.awp - 1.0) / seeds;
       mean_bmt += (h.bmt / (e.it / e.volume) - 1.0) / seeds;
       mean_bml += (h.bml / (e.il / e.volume) - 1.0) / seeds;
     }
+    // The per-draw scatter is the information floor of the waterline row: over these seeds the
+    // fit's RMS errors of Awp, It, Il are 1.03, 0.94, 0.97 of Simpson's rule on the noisy row
+    // itself (0.15 %, 0.57 %, 0.19 %). A fit that smoothed the row more would trade it for bias
+    // (lambda = 1e-5: ratios 1.5 to 1.9, Awp off by up to 0.48 %); one that interpolated the noise
+    // would match the row, and is caught above by its residual.
+    for (int k = 0; k < 3; ++k) EXPECT_LT(std::sqrt(fit2[k] / row2[k]), 1.1) << "moment " << k;
     EXPECT_LT(std::abs(mean_awp), 2e-3);
     EXPECT_LT(std::abs(mean_bmt), 2e-3 * 3.0);  // its seed mean still scatters by 4.5e-3 / sqrt(10)
     EXPECT_LT(std::abs(mean_bml), 2e-3);
