@@ -7,6 +7,9 @@
 #include <boost/math/special_functions/bessel_prime.hpp>
 #include <boost/math/special_functions/hankel.hpp>
 #include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
 
 #include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
@@ -211,13 +214,63 @@ double far_field_elevation(const Crater& c, double r, double t, double depth, do
   return w.exists ? w.amplitude * std::cos(w.phase) : 0.0;
 }
 
-double far_field_elevation_second_order(const Crater& c, double r, double t, double depth, double g) {
+namespace {
+
+// Taylor coefficients f^(n)(k0)/n!, n = 0..degree, of a function analytic in |k - k0| < k0, from
+// Chebyshev interpolation on [k0 - k0/2, k0 + k0/2] (28 nodes: converged to rounding because the
+// nearest singularity, k = 0, is two half-widths away).
+template <class T, class F>
+std::vector<T> taylor_coefficients(F f, double k0, int degree) {
+  constexpr int n = 28;
+  const double delta = 0.5 * k0;
+  std::vector<T> cheb(n, T{});
+  for (int j = 0; j < n; ++j) {
+    const double theta = kPi * (j + 0.5) / n;
+    const T fj = f(k0 + delta * std::cos(theta));
+    for (int m = 0; m < n; ++m) cheb[m] += fj * (2.0 / n * std::cos(m * theta));
+  }
+  cheb[0] *= 0.5;
+  // monomial coefficients of T_m(y), by T_{m+1} = 2 y T_m - T_{m-1}
+  std::vector<double> tm1(n + 1, 0.0), tm(n + 1, 0.0);
+  tm1[0] = 1.0;
+  tm[1] = 1.0;
+  std::vector<T> mono(n, T{});
+  mono[0] += cheb[0];
+  for (int i = 0; i <= 1; ++i) mono[i] += cheb[1] * tm[i];
+  for (int m = 2; m < n; ++m) {
+    std::vector<double> next(n + 1, 0.0);
+    for (int i = 0; i < n; ++i) next[i + 1] += 2.0 * tm[i];
+    for (int i = 0; i <= n; ++i) next[i] -= tm1[i];
+    tm1 = tm;
+    tm = next;
+    for (int i = 0; i <= m; ++i) mono[i] += cheb[m] * tm[i];
+  }
+  std::vector<T> out(degree + 1, T{});
+  for (int i = 0; i <= degree && i < n; ++i) out[i] = mono[i] / std::pow(delta, i);
+  return out;
+}
+
+// Polynomial product truncated at degree d.
+template <class A, class B>
+auto truncated_product(const std::vector<A>& a, const std::vector<B>& b, std::size_t d) {
+  std::vector<decltype(A{} * B{})> c(d + 1);
+  for (std::size_t i = 0; i < a.size() && i <= d; ++i)
+    for (std::size_t j = 0; j < b.size() && i + j <= d; ++j) c[i + j] += a[i] * b[j];
+  return c;
+}
+
+}  // namespace
+
+double far_field_elevation_rim_waves(const Crater& c, double r, double t, double depth, double g, int corrections) {
   core::check::positive(c.radius, "crater radius");
   core::check::positive(r, "r");
+  if (corrections < 0 || corrections > 4)
+    throw core::InputError("far field", "corrections", "must be 0..4 (got " + std::to_string(corrections) + ")");
   if (!(t > 0.0) || !(r > c.radius)) return 0.0;
   using Complex = std::complex<double>;
   const double r0 = c.radius;
-  auto omega = [&](double k) { return core::omega_from_wavenumber(k, depth, g); };
+  const int jmax = corrections;
+  const std::size_t top = std::max<std::size_t>(2, 6 * static_cast<std::size_t>(jmax));  // largest 2 nu = 2 (j + mu), mu <= 2 j
   // The stationary part of J3(kR0) J0(kr) cos(omega t) is sum_s (1/4) Re{B_s(k) e^{i(k r_s - omega t)}},
   // r_s = r + s R0, B_s = H0^(1)(kr) e^{-ikr} H3^(s)(kR0) e^{-i s k R0} (H^(+) = H^(1), H^(-) = H^(2)):
   // one wave from each crater rim, each with a slowly varying amplitude.
@@ -233,27 +286,36 @@ double far_field_elevation_second_order(const Crater& c, double r, double t, dou
                          std::polar(1.0, -s * k * r0);
       return h0 * h3;
     };
-    const double h = 1e-3 * k0;
-    const Complex bm = b(k0 - h), b0 = b(k0), bp = b(k0 + h);
-    const Complex b1 = (bp - bm) / (2.0 * h), b2 = (bp - 2.0 * b0 + bm) / (h * h);
-    double psi2, psi3, psi4;
-    if (deep(depth)) {  // omega = sqrt(g k): derivatives in closed form
-      const double sg = std::sqrt(g);
-      psi2 = 0.25 * sg * std::pow(k0, -1.5) * t;
-      psi3 = -0.375 * sg * std::pow(k0, -2.5) * t;
-      psi4 = 0.9375 * sg * std::pow(k0, -3.5) * t;
-    } else {
-      const double hh = 1e-2 * k0;
-      const double o[5] = {omega(k0 - 2 * hh), omega(k0 - hh), omega(k0), omega(k0 + hh), omega(k0 + 2 * hh)};
-      psi2 = -t * (o[3] - 2 * o[2] + o[1]) / (hh * hh);
-      psi3 = -t * (o[4] - 2 * o[3] + 2 * o[1] - o[0]) / (2 * hh * hh * hh);
-      psi4 = -t * (o[4] - 4 * o[3] + 6 * o[2] - 4 * o[1] + o[0]) / (hh * hh * hh * hh);
+    // psi(k) = k r_s - omega(k) t about k0: p[n] = psi^(n)(k0)/n!; u[n] = B^(n)(k0)/n!
+    const auto p = taylor_coefficients<double>(
+        [&](double k) { return k * rs - core::omega_from_wavenumber(k, depth, g) * t; }, k0, static_cast<int>(top));
+    const auto u = taylor_coefficients<Complex>(b, k0, static_cast<int>(top));
+    const double psi2 = 2.0 * p[2];
+    std::vector<double> cubic(p.begin(), p.end());  // psi - psi(k0) - psi2 x^2/2: vanishes to third order
+    cubic[0] = cubic[1] = cubic[2] = 0.0;
+    // Hormander (1983) Thm 7.7.5 in one dimension:
+    // integral u e^{i psi} dk ~ e^{i psi0} sqrt(2 pi/psi2) e^{i pi/4} sum_j L_j,
+    // L_j = sum_{mu=0}^{2j} i^{-j} (-1/(2 psi2))^nu (2 nu)! [x^{2 nu}](g^mu u) / (mu! nu!), nu = j + mu.
+    Complex sum = u[0];
+    std::vector<std::vector<double>> gpow{{1.0}};  // g^mu, truncated at degree top
+    for (int mu = 1; mu <= 2 * jmax; ++mu) gpow.push_back(truncated_product(gpow.back(), cubic, top));
+    for (int j = 1; j <= jmax; ++j) {
+      Complex lj = 0.0;
+      for (int mu = 0; mu <= 2 * j; ++mu) {
+        const int nu = j + mu;
+        const Complex coeff = truncated_product(gpow[mu], u, 2 * nu)[2 * nu];
+        lj += coeff * std::pow(-1.0 / (2.0 * psi2), nu) * std::tgamma(2.0 * nu + 1.0) /
+              (std::tgamma(mu + 1.0) * std::tgamma(nu + 1.0));
+      }
+      sum += lj * std::pow(Complex(0.0, -1.0), j);
     }
-    const Complex bracket = b0 + Complex(0.0, 1.0 / psi2) * (0.5 * b2 - b1 * psi3 / (2.0 * psi2) - b0 * psi4 / (8.0 * psi2) +
-                                                            5.0 * b0 * psi3 * psi3 / (24.0 * psi2 * psi2));
-    total += 0.25 * (std::polar(std::sqrt(2.0 * kPi / psi2), k0 * rs - omega(k0) * t + 0.25 * kPi) * bracket).real();
+    total += 0.25 * (std::polar(std::sqrt(2.0 * kPi / psi2), p[0] + 0.25 * kPi) * sum).real();
   }
   return -c.height * r0 * total;
+}
+
+double far_field_elevation_second_order(const Crater& c, double r, double t, double depth, double g) {
+  return far_field_elevation_rim_waves(c, r, t, depth, g, 1);
 }
 
 double exact_elevation(const Crater& c, double r, double t, double depth, double g) {

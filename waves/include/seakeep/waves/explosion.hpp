@@ -84,7 +84,9 @@ MaximumWave maximum_wave(const ExplosionSource& source, double range);
 
 // Stationary-phase far field (eq. 52 with its square root restored and the sign of the exact
 // integral): eta = -(eta0 R0 / r) sqrt[(V/k) / (-dV/dk)] J3(k R0) cos(k r - omega t), k the root of
-// V(k) = r/t; 0 ahead of the fastest waves (r/t >= sqrt(g d)). Any depth.
+// V(k) = r/t; 0 ahead of the fastest waves (r/t >= sqrt(g d)). Any depth. Seed 000's formula, kept
+// as such: its packet peak is within 0.3 % of the exact one for r/R0 >= 10, but pointwise it is
+// 25 %, 17 %, 13 % and 6 % of the peak off at r/R0 = 10, 15, 20, 40 (docs/waves.md).
 double far_field_elevation(const Crater& crater, double r, double t,
                            double depth = std::numeric_limits<double>::infinity(), double g = 9.80665);
 // Second-order stationary phase with the source spectrum split into its two crater-rim waves:
@@ -93,12 +95,22 @@ double far_field_elevation(const Crater& crater, double r, double t,
 // each rim term by the next order of the expansion of integral B exp(i psi) dk about its
 // stationary point cg = (r + s R0)/t (Bleistein & Handelsman 1975, eq. 6.1.27 form:
 // B0 + (i/psi2)(B2/2 - B1 psi3/(2 psi2) - B0 psi4/(8 psi2) + 5 B0 psi3^2/(24 psi2^2))); B
-// derivatives by central differences. eq. 52 treats J3(kR0) as the slowly varying amplitude
+// derivatives from the Chebyshev fit below. eq. 52 treats J3(kR0) as the slowly varying amplitude
 // although it oscillates on the same k scale as the phase; its pointwise error is O(k R0^2 / r)
 // (docs/waves.md). 0 for r <= R0.
 double far_field_elevation_second_order(const Crater& crater, double r, double t,
                                         double depth = std::numeric_limits<double>::infinity(),
                                         double g = 9.80665);
+// The rim-wave stationary phase above carried to `corrections` terms beyond the leading one
+// (0..4; 1 = far_field_elevation_second_order), every term from the general one-dimensional
+// expansion (Hormander 1983, Thm 7.7.5), the Taylor coefficients of B_s and of the phase by
+// Chebyshev interpolation on [k0/2, 3k0/2]. The default, 3 corrections (fourth order), is the
+// far field to use: pointwise within 0.26 % of the packet peak at r/R0 = 10 and 0.003 % at 20 in
+// deep water (table in docs/waves.md); eq. 52 (far_field_elevation) is 25 % off at r/R0 = 10.
+inline constexpr int kFarFieldCorrections = 3;
+double far_field_elevation_rim_waves(const Crater& crater, double r, double t,
+                                     double depth = std::numeric_limits<double>::infinity(),
+                                     double g = 9.80665, int corrections = kFarFieldCorrections);
 // Local wave of the far field at (r, t): the frequency component met there.
 struct LocalWave {
   bool exists = false;
