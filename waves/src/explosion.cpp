@@ -259,59 +259,104 @@ auto truncated_product(const std::vector<A>& a, const std::vector<B>& b, std::si
   return c;
 }
 
+// integral b(k) e^{i psi(k)} dk, psi = k rs - omega(k) t, about its stationary point k0 to jmax
+// corrections (Hormander 1983, Thm 7.7.5 in one dimension):
+// ~ e^{i psi0} sqrt(2 pi/psi2) e^{i pi/4} sum_j L_j,
+// L_j = sum_{mu=0}^{2j} i^{-j} (-1/(2 psi2))^nu (2 nu)! [x^{2 nu}](g^mu b) / (mu! nu!), nu = j + mu,
+// g = psi - psi0 - psi2 x^2/2. `last` receives |the last term| times the prefactor (error estimate).
+template <class F>
+std::complex<double> stationary_phase(F b, double k0, double rs, double t, double depth, double g, int jmax, double& last) {
+  using Complex = std::complex<double>;
+  const std::size_t top = std::max<std::size_t>(2, 6 * static_cast<std::size_t>(jmax));  // largest 2 nu
+  const auto p = taylor_coefficients<double>(
+      [&](double k) { return k * rs - core::omega_from_wavenumber(k, depth, g) * t; }, k0, static_cast<int>(top));
+  const auto u = taylor_coefficients<Complex>(b, k0, static_cast<int>(top));
+  const double psi2 = 2.0 * p[2];
+  std::vector<double> cubic(p.begin(), p.end());
+  cubic[0] = cubic[1] = cubic[2] = 0.0;
+  std::vector<std::vector<double>> gpow{{1.0}};  // g^mu, truncated at degree top
+  for (int mu = 1; mu <= 2 * jmax; ++mu) gpow.push_back(truncated_product(gpow.back(), cubic, top));
+  Complex sum = u[0];
+  Complex term = u[0];
+  for (int j = 1; j <= jmax; ++j) {
+    Complex lj = 0.0;
+    for (int mu = 0; mu <= 2 * j; ++mu) {
+      const int nu = j + mu;
+      lj += truncated_product(gpow[mu], u, 2 * nu)[2 * nu] * std::pow(-1.0 / (2.0 * psi2), nu) *
+            std::tgamma(2.0 * nu + 1.0) / (std::tgamma(mu + 1.0) * std::tgamma(nu + 1.0));
+    }
+    term = lj * std::pow(Complex(0.0, -1.0), j);
+    sum += term;
+  }
+  const double pre = std::sqrt(2.0 * kPi / std::abs(psi2));
+  last = pre * std::abs(term);
+  return std::polar(pre, p[0] + 0.25 * kPi) * sum;
+}
+
 }  // namespace
 
-double far_field_elevation_rim_waves(const Crater& c, double r, double t, double depth, double g, int corrections) {
+namespace {
+
+void check_far_field(const Crater& c, double r, int corrections) {
   core::check::positive(c.radius, "crater radius");
   core::check::positive(r, "r");
   if (corrections < 0 || corrections > 4)
     throw core::InputError("far field", "corrections", "must be 0..4 (got " + std::to_string(corrections) + ")");
-  if (!(t > 0.0) || !(r > c.radius)) return 0.0;
+}
+
+// The stationary part of J3(kR0) J0(kr) cos(omega t) is sum_s (1/4) Re{B_s(k) e^{i(k r_s - omega t)}},
+// r_s = r + s R0, B_s = H0^(1)(kr) e^{-ikr} H3^(s)(kR0) e^{-i s k R0} (H^(+) = H^(1), H^(-) = H^(2)):
+// one wave from each crater rim, each with a slowly varying amplitude. Returns that sum; `last` the
+// size of its last terms.
+double rim_wave_sum(const Crater& c, double r, double t, double depth, double g, int corrections, double& last) {
   using Complex = std::complex<double>;
   const double r0 = c.radius;
-  const int jmax = corrections;
-  const std::size_t top = std::max<std::size_t>(2, 6 * static_cast<std::size_t>(jmax));  // largest 2 nu = 2 (j + mu), mu <= 2 j
-  // The stationary part of J3(kR0) J0(kr) cos(omega t) is sum_s (1/4) Re{B_s(k) e^{i(k r_s - omega t)}},
-  // r_s = r + s R0, B_s = H0^(1)(kr) e^{-ikr} H3^(s)(kR0) e^{-i s k R0} (H^(+) = H^(1), H^(-) = H^(2)):
-  // one wave from each crater rim, each with a slowly varying amplitude.
-  double total = 0.0;
+  double sum = 0.0;
+  last = 0.0;
   for (int s : {+1, -1}) {
     const double rs = r + s * r0;
     const LocalWave w = far_field_local_wave(c, rs, t, depth, g);  // its stationary wavenumber
     if (!w.exists) continue;
-    const double k0 = w.wavenumber;
     auto b = [&](double k) {
       const Complex h0 = boost::math::cyl_hankel_1(0, k * r) * std::polar(1.0, -k * r);
       const Complex h3 = (s > 0 ? boost::math::cyl_hankel_1(3, k * r0) : boost::math::cyl_hankel_2(3, k * r0)) *
                          std::polar(1.0, -s * k * r0);
       return h0 * h3;
     };
-    // psi(k) = k r_s - omega(k) t about k0: p[n] = psi^(n)(k0)/n!; u[n] = B^(n)(k0)/n!
-    const auto p = taylor_coefficients<double>(
-        [&](double k) { return k * rs - core::omega_from_wavenumber(k, depth, g) * t; }, k0, static_cast<int>(top));
-    const auto u = taylor_coefficients<Complex>(b, k0, static_cast<int>(top));
-    const double psi2 = 2.0 * p[2];
-    std::vector<double> cubic(p.begin(), p.end());  // psi - psi(k0) - psi2 x^2/2: vanishes to third order
-    cubic[0] = cubic[1] = cubic[2] = 0.0;
-    // Hormander (1983) Thm 7.7.5 in one dimension:
-    // integral u e^{i psi} dk ~ e^{i psi0} sqrt(2 pi/psi2) e^{i pi/4} sum_j L_j,
-    // L_j = sum_{mu=0}^{2j} i^{-j} (-1/(2 psi2))^nu (2 nu)! [x^{2 nu}](g^mu u) / (mu! nu!), nu = j + mu.
-    Complex sum = u[0];
-    std::vector<std::vector<double>> gpow{{1.0}};  // g^mu, truncated at degree top
-    for (int mu = 1; mu <= 2 * jmax; ++mu) gpow.push_back(truncated_product(gpow.back(), cubic, top));
-    for (int j = 1; j <= jmax; ++j) {
-      Complex lj = 0.0;
-      for (int mu = 0; mu <= 2 * j; ++mu) {
-        const int nu = j + mu;
-        const Complex coeff = truncated_product(gpow[mu], u, 2 * nu)[2 * nu];
-        lj += coeff * std::pow(-1.0 / (2.0 * psi2), nu) * std::tgamma(2.0 * nu + 1.0) /
-              (std::tgamma(mu + 1.0) * std::tgamma(nu + 1.0));
-      }
-      sum += lj * std::pow(Complex(0.0, -1.0), j);
-    }
-    total += 0.25 * (std::polar(std::sqrt(2.0 * kPi / psi2), p[0] + 0.25 * kPi) * sum).real();
+    double l = 0.0;
+    sum += 0.25 * stationary_phase(b, w.wavenumber, rs, t, depth, g, corrections, l).real();
+    last += 0.25 * l;
   }
-  return -c.height * r0 * total;
+  return sum;
+}
+
+}  // namespace
+
+double far_field_elevation_rim_waves(const Crater& c, double r, double t, double depth, double g, int corrections) {
+  check_far_field(c, r, corrections);
+  if (!(t > 0.0) || !(r > c.radius)) return 0.0;
+  double last = 0.0;
+  return -c.height * c.radius * rim_wave_sum(c, r, t, depth, g, corrections, last);
+}
+
+double far_field_elevation_asymptotic(const Crater& c, double r, double t, double depth, double g, int corrections) {
+  check_far_field(c, r, corrections);
+  if (!(t > 0.0) || !(r > c.radius)) return 0.0;
+  double rim_last = 0.0;
+  const double rim = rim_wave_sum(c, r, t, depth, g, corrections, rim_last);
+  // For the leading long waves (k R0 of order 1 and below) H3(kR0) is far from slowly varying while
+  // J3(kR0) is: there the single wave (1/2) Re{J3(kR0) H0^(1)(kr) e^{-i omega t}} about c_g = r/t
+  // is the better expansion. Take the one whose last term (the truncation error estimate) is smaller.
+  const LocalWave w = far_field_local_wave(c, r, t, depth, g);
+  if (w.exists) {
+    auto a = [&](double k) {
+      return boost::math::cyl_bessel_j(3, k * c.radius) * boost::math::cyl_hankel_1(0, k * r) * std::polar(1.0, -k * r);
+    };
+    double last = 0.0;
+    const double single = 0.5 * stationary_phase(a, w.wavenumber, r, t, depth, g, corrections, last).real();
+    if (0.5 * last < rim_last) return -c.height * c.radius * single;
+  }
+  return -c.height * c.radius * rim;
 }
 
 double far_field_elevation_second_order(const Crater& c, double r, double t, double depth, double g) {

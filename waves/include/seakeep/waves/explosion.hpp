@@ -104,13 +104,20 @@ double far_field_elevation_second_order(const Crater& crater, double r, double t
 // The rim-wave stationary phase above carried to `corrections` terms beyond the leading one
 // (0..4; 1 = far_field_elevation_second_order), every term from the general one-dimensional
 // expansion (Hormander 1983, Thm 7.7.5), the Taylor coefficients of B_s and of the phase by
-// Chebyshev interpolation on [k0/2, 3k0/2]. The default, 3 corrections (fourth order), is the
-// far field to use: pointwise within 0.26 % of the packet peak at r/R0 = 10 and 0.003 % at 20 in
-// deep water (table in docs/waves.md); eq. 52 (far_field_elevation) is 25 % off at r/R0 = 10.
-inline constexpr int kFarFieldCorrections = 3;
+// Chebyshev interpolation on [k0/2, 3k0/2]. Accurate once k R0 >~ 3 at the stationary points
+// (the main packet and after); it fails for the leading long waves, where H3(kR0) is singular-like.
 double far_field_elevation_rim_waves(const Crater& crater, double r, double t,
                                      double depth = std::numeric_limits<double>::infinity(),
-                                     double g = 9.80665, int corrections = kFarFieldCorrections);
+                                     double g = 9.80665, int corrections = 3);
+// The far field to use: at each (r, t) the rim-wave expansion above or the single wave
+// (1/2) Re{J3(kR0) H0^(1)(kr) e^{-i omega t}} about c_g = r/t (J3 slowly varying: the leading long
+// waves), both to `corrections` terms, whichever has the smaller last term. Default 3 corrections:
+// pointwise within 0.26 % of the packet peak at r/R0 = 10 and 0.003 % at 20 in deep water (table in
+// docs/waves.md); eq. 52 (far_field_elevation) is 25 % off at r/R0 = 10.
+inline constexpr int kFarFieldCorrections = 3;
+double far_field_elevation_asymptotic(const Crater& crater, double r, double t,
+                                      double depth = std::numeric_limits<double>::infinity(),
+                                      double g = 9.80665, int corrections = kFarFieldCorrections);
 // Local wave of the far field at (r, t): the frequency component met there.
 struct LocalWave {
   bool exists = false;
