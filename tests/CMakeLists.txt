@@ -47,7 +47,8 @@ seakeep_test(acv_kernel_tests
   SOURCES unit/acv_kernel/special_functions_test.cpp unit/acv_kernel/ks_physics_test.cpp
           unit/acv_kernel/kernel_table_test.cpp unit/acv_kernel/vehicle_waves_test.cpp
   LIBS seakeep::acv_kernel)
-# Steady motion: closed field and the eps -> 0 limit of the fading memory (~8 s on its own)
+# Steady motion: closed field, the eps -> 0 limit of the fading memory and the C_R of the
+# convolution field at eps = 4 (~14 s CPU on its own)
 seakeep_test(acv_kernel_steady_tests
   SOURCES unit/acv_kernel/steady_motion_test.cpp
   LIBS seakeep::acv_kernel)

@@ -11,6 +11,7 @@
 #include "seakeep/acv_kernel/pressure_patch.hpp"
 #include "seakeep/acv_kernel/steady_motion.hpp"
 #include "seakeep/acv_kernel/vehicle_waves.hpp"
+#include "cushion_convolution.hpp"
 #include "seakeep/core/error.hpp"
 
 namespace ak = seakeep::acv_kernel;
@@ -80,3 +81,22 @@ TEST(SteadyMotion, FadingMemoryLimitEqualsClosedElevationAndResistance) {
   EXPECT_THROW(ak::steady_elevation({1.0, 5.0, 0.5}, 0.0, 0.0, 0.0), seakeep::core::InputError);
 }
 
+
+// The wave resistance and centre elevation of the convolution field itself (eqs. 96-100, FFT
+// kernel slices over the whole cushion: cushion_convolution.hpp) equal the spectral fading-memory
+// C_R(eps) and zeta'_eps(0, 0), whose eps -> 0 limits are the closed values (test above). Quick
+// version, strong fading eps = 4 (history 4: e^{-16} = 1e-7), Simpson step 0.0625; the slow
+// SteadyConvolution.FadingMemoryWaveResistanceFromTheConvolutionField does eps = 0.5, step 0.0625.
+TEST(SteadyMotion, ConvolutionFieldWaveResistanceEqualsSpectral) {
+  const ak::KernelParams p{1.0, 5.0, 0.5};
+  const double eps = 4.0;
+  for (double f : {0.8, 1.2}) {
+    const auto conv = ak::test::cushion_convolution(p, f, 4.0, 0.0625, eps);
+    const double cr = ak::fading_memory_wave_resistance(p, f, eps);
+    const double z = ak::steady_elevation(p, f, 0.0, 0.0, eps);
+    std::printf("F %.1f eps %g: C_R spectral %.9f convolution %.9f (rel %.1e); zeta'(0,0) spectral %.9f convolution %.9f (rel %.1e)\n",
+                f, eps, cr, conv.resistance, conv.resistance / cr - 1.0, z, conv.centre, conv.centre / z - 1.0);
+    EXPECT_NEAR(conv.resistance / cr, 1.0, 1e-3) << f;
+    EXPECT_NEAR(conv.centre / z, 1.0, 1e-3) << f;
+  }
+}
