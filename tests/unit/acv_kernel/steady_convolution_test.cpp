@@ -1,7 +1,8 @@
 // Steady motion through the convolution itself (THEORY-acv-kernel sections 7 and 10; issue 6
 // acceptance), with the series kernel: the fading-memory convolution equals the spectral fading
 // field at the same eps (whose eps -> 0 limit is the closed steady field: steady_motion_test.cpp),
-// and the report's real-time settings measured against steady. Minutes of CPU: LABELS slow.
+// so does its wave resistance over the cushion (FFT kernel slices), and the report's real-time
+// settings are measured against steady. Minutes of CPU: LABELS slow.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "seakeep/acv_kernel/steady_motion.hpp"
 #include "seakeep/acv_kernel/vehicle_waves.hpp"
+#include "cushion_convolution.hpp"
 
 namespace ak = seakeep::acv_kernel;
 
@@ -27,6 +29,7 @@ double steady_convolution(const ak::KernelParams& p, double f, double history, d
   for (std::size_t n = 0; n < w.size(); ++n) w[n] *= std::exp(-eps * s[n]);
   return ak::wave_height(ak::body_history(track, now, s), w, x, y, ak::direct_kernel(p, s, 1e-9));
 }
+
 
 }  // namespace
 
@@ -65,5 +68,33 @@ TEST(SteadyConvolution, RealTimeSettingsAgainstSteady) {
       std::printf("F %.1f x %+.0f: steady %.5f, history 6 step 0.25 %.5f (%+.1f %%), step 0.0625 %.5f (%+.1f %%)\n", f, x,
                   steady, real_time, 100.0 * (real_time / steady - 1.0), fine, 100.0 * (fine / steady - 1.0));
     }
+  }
+}
+
+// Issue 6 acceptance, the wave resistance from the convolution itself: the fading-memory
+// convolution's elevation over the whole cushion, weighted by the pressure slope, equals the
+// spectral C_R(eps) of the same field (THEORY 7.1-7.2; fading_memory_wave_resistance), and its
+// centre elevation the spectral zeta'_eps(0, 0); steady_motion_test.cpp shows that both spectral
+// quantities extrapolate (eps -> 0) to the closed C_R and zeta' within 3e-5 / 2e-4. h = 1,
+// alpha = 5, beta = 0.5, eps = 0.5, history 30 (the fading weight e^{-15} = 3e-7 at the end),
+// step 0.0625; the step 0.125 result is printed as the truncation estimate.
+TEST(SteadyConvolution, FadingMemoryWaveResistanceFromTheConvolutionField) {
+  const ak::KernelParams p{1.0, 5.0, 0.5};
+  const double eps = 0.5;
+  for (double f : {0.8, 1.2}) {  // subcritical F^2 < h and supercritical
+    const double cr_spectral = ak::fading_memory_wave_resistance(p, f, eps);
+    const double z_spectral = ak::steady_elevation(p, f, 0.0, 0.0, eps);
+    const auto coarse = ak::test::cushion_convolution(p, f, 30.0, 0.125, eps);
+    const auto fine = ak::test::cushion_convolution(p, f, 30.0, 0.0625, eps);
+    std::printf("F %.1f eps %.2f: C_R spectral %.9f, convolution step 0.125 %.9f (rel %.1e), step 0.0625 %.9f (rel %.1e)\n",
+                f, eps, cr_spectral, coarse.resistance, coarse.resistance / cr_spectral - 1.0, fine.resistance,
+                fine.resistance / cr_spectral - 1.0);
+    std::printf("F %.1f eps %.2f: zeta'(0,0) spectral %.9f, convolution step 0.125 %.9f (rel %.1e), step 0.0625 %.9f (rel %.1e)\n",
+                f, eps, z_spectral, coarse.centre, coarse.centre / z_spectral - 1.0, fine.centre,
+                fine.centre / z_spectral - 1.0);
+    EXPECT_NEAR(fine.resistance / cr_spectral, 1.0, 1e-4) << f;
+    EXPECT_NEAR(fine.centre / z_spectral, 1.0, 1e-4) << f;
+    // The fine step is converged: its change from the coarse one bounds the coarse error.
+    EXPECT_LT(std::abs(fine.resistance / cr_spectral - 1.0), std::abs(coarse.resistance / cr_spectral - 1.0) + 1e-6);
   }
 }
