@@ -3,6 +3,8 @@
 // equals at the same eps: tests/unit/acv_kernel/steady_convolution_test.cpp) and its wave resistance.
 #include <gtest/gtest.h>
 
+#include <boost/math/quadrature/gauss.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -12,6 +14,7 @@
 #include "seakeep/acv_kernel/steady_motion.hpp"
 #include "seakeep/acv_kernel/vehicle_waves.hpp"
 #include "cushion_convolution.hpp"
+#include "seakeep/core/constants.hpp"
 #include "seakeep/core/error.hpp"
 
 namespace ak = seakeep::acv_kernel;
@@ -99,4 +102,35 @@ TEST(SteadyMotion, ConvolutionFieldWaveResistanceEqualsSpectral) {
     EXPECT_NEAR(conv.resistance / cr, 1.0, 1e-3) << f;
     EXPECT_NEAR(conv.centre / z, 1.0, 1e-3) << f;
   }
+}
+
+// The spectral C_R(eps) that the convolution is compared with, by an independent tensor
+// Gauss-Legendre quadrature in (kx, ky) of (1/pi^2) int int |P-hat|^2 kx Im G (steady_motion.hpp)
+// instead of the polar split about theta_c: supercritical F = 1.2, h = 1, eps = 1 (measured 4e-15).
+TEST(SteadyMotion, FadingMemoryResistanceEqualsTensorQuadrature) {
+  const ak::KernelParams p{1.0, 5.0, 0.5};
+  const double f = 1.2, eps = 1.0, ap = p.alpha_prime(), k_end = 15.0 / ap;  // |P-hat|^2 <= e^-30
+  using G = boost::math::quadrature::gauss<double, 10>;
+  std::vector<double> k, wx, wy;  // nodes, |P-hat_x|^2 and |P-hat_y|^2 times the weights
+  const int panels = static_cast<int>(std::ceil(k_end / 0.1));
+  for (int i = 0; i < panels; ++i) {
+    const double a = k_end * i / panels, b = k_end * (i + 1) / panels;
+    for (std::size_t j = 0; j < G::abscissa().size(); ++j)
+      for (double sign : {1.0, -1.0}) {
+        if (sign < 0.0 && G::abscissa()[j] == 0.0) continue;
+        const double kn = 0.5 * (a + b) + sign * 0.5 * (b - a) * G::abscissa()[j], w = 0.5 * (b - a) * G::weights()[j];
+        const double px = ak::patch_factor(ap, kn, 1.0), py = ak::patch_factor(ap, kn, p.beta);
+        k.push_back(kn);
+        wx.push_back(px * px * w);
+        wy.push_back(py * py * w);
+      }
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < k.size(); ++i)
+    for (std::size_t j = 0; j < k.size(); ++j) {
+      const double kk = std::hypot(k[i], k[j]), g2 = kk * std::tanh(kk * p.depth);
+      const double a = g2 - k[i] * k[i] * f * f + eps * eps, b = 2.0 * eps * k[i] * f;
+      sum += wx[i] * wy[j] * k[i] * g2 * b / (a * a + b * b);  // kx gamma^2 Im[1 / (a - i b)]
+    }
+  EXPECT_NEAR(sum / (seakeep::core::kPi * seakeep::core::kPi), ak::fading_memory_wave_resistance(p, f, eps), 1e-9);
 }
