@@ -93,7 +93,7 @@ std::vector<Slice> open_journal(const TableSpec& spec, const std::string& path) 
     if (index >= spec.times.size() || count > spec.rx.size() * spec.ry.size() || pos + count * 8 + 4 > bytes.size()) break;
     s.index = static_cast<std::size_t>(index);
     s.values.resize(static_cast<std::size_t>(count));
-    std::memcpy(s.values.data(), bytes.data() + pos, count * 8);
+    if (count > 0) std::memcpy(s.values.data(), bytes.data() + pos, count * 8);  // data() may be null when empty
     pos += count * 8;
     std::uint32_t crc = 0;
     get(bytes, pos, crc);

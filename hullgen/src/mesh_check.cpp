@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -60,8 +61,10 @@ Box bounding_box(const TriangleMesh& m) {
 // header announces and converts negative or fractional indices unchecked): header keyword
 // OFF, counts "nv nf [ne]" the file can hold (a vertex takes at least 6 bytes, a face
 // 8), nv vertex lines of 3 finite numbers, nf faces "n i1 .. in" with n >= 3
-// and 0 <= i < nv.
-void check_off_text(const std::string& text, const std::string& source) {
+// and 0 <= i < nv. Returns the file rewritten from what was checked ("OFF", counts, vertices,
+// faces; no comments), so CGAL's reader sees exactly that and not its own reading of the
+// original (fuzz_hull_mesh: "OFF#3 1 0" is a comment to this check but counts to CGAL).
+std::string checked_off_text(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string raw;
   long line_no = 0;
@@ -103,6 +106,9 @@ void check_off_text(const std::string& text, const std::string& source) {
     throw InputError(where(), "header",
                      "announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                          " faces, more than the file's " + std::to_string(text.size()) + " bytes can hold");
+  std::ostringstream out;
+  out << "OFF\n" << nv << ' ' << nf << " 0\n";
+  char number[40];
   for (long long i = 0; i < nv; ++i) {
     if (!next_line()) throw InputError(where(), "vertex", "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     if (tokens.size() < 3) throw InputError(where(), "vertex", "needs x y z");
@@ -116,6 +122,8 @@ void check_off_text(const std::string& text, const std::string& source) {
       }
       if (used != tokens[k].size() || !std::isfinite(v))
         throw InputError(where(), std::string(1, "xyz"[k]), "'" + tokens[k] + "' is not a finite number");
+      std::snprintf(number, sizeof number, "%.17g", v);
+      out << number << (k < 2 ? ' ' : '\n');
     }
   }
   for (long long f = 0; f < nf; ++f) {
@@ -123,10 +131,16 @@ void check_off_text(const std::string& text, const std::string& source) {
     const long long n = integer(tokens[0], "face");
     if (n < 3 || static_cast<long long>(tokens.size()) < n + 1)
       throw InputError(where(), "face", "needs n >= 3 followed by n vertex indices");
-    for (long long k = 1; k <= n; ++k)
-      if (integer(tokens[k], "face") >= nv)
+    out << n;
+    for (long long k = 1; k <= n; ++k) {
+      const long long index = integer(tokens[k], "face");
+      if (index >= nv)
         throw InputError(where(), "face", "vertex index " + tokens[k] + " beyond the " + std::to_string(nv) + " vertices");
+      out << ' ' << index;
+    }
+    out << '\n';
   }
+  return out.str();
 }
 
 }  // namespace
@@ -256,8 +270,7 @@ TriangleMesh parse_mesh(std::istream& in, MeshFormat format, const std::string& 
                         MeshReport* report) {
   core::check::positive(options.unit_scale, "units");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (format == MeshFormat::off) check_off_text(text, source);
-  std::istringstream buffered(text);
+  std::istringstream buffered(format == MeshFormat::off ? checked_off_text(text, source) : text);
   detail::PolygonSoup soup;
   if (!detail::read_soup(buffered, format, soup))
     throw InputError(source, "", std::string("not a readable ") + format_name(format) + " file (the CGAL reader refused it)");
