@@ -10,5 +10,7 @@ seakeep_part(waves
   src/parallel_records.cpp
   src/deterministic.cpp
   src/explosion.cpp
+  src/explosion_history.cpp
   src/mean_added_resistance.cpp
-  PUBLIC_LIBS seakeep::core)
+  PUBLIC_LIBS seakeep::core
+  PRIVATE_LIBS Eigen3::Eigen)

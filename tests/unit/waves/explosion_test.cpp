@@ -100,3 +100,37 @@ TEST(ExplosionCraft, StationaryAndRadiallyMovingCraftSeeTheFarField) {
     EXPECT_NEAR(back.responses[0][j], 0.5 * back.elevation[j], 1e-9);
   }
 }
+
+// The record at one range through one FFT (exact_elevation_history) against two exact
+// references: at t = 0 the initial crater itself, eta0 (2 (r/R0)^2 - 1) inside and 0 outside
+// (seed 000 eq. 51; Kajiura 1963), and at later times the direct quadrature exact_elevation, to
+// its stated accuracy 1e-4 of the crater height; deep water and 60 m.
+TEST(ExplosionHistory, IsTheInitialCraterAndTheExactIntegral) {
+  const sw::Crater c{100.0, 5.0};
+  for (double r : {30.0, 50.0, 80.0, 150.0, 300.0}) {
+    const double dt = std::min(0.25, 0.4 * kPi / sw::history_cutoff_omega(c, r, 60.0));
+    const auto h = sw::exact_elevation_history(c, r, dt, static_cast<std::size_t>(60.0 / dt) + 1);
+    const double initial = r < c.radius ? c.height * (2.0 * (r / c.radius) * (r / c.radius) - 1.0) : 0.0;
+    EXPECT_NEAR(h[0], initial, 1e-5 * c.height) << "r = " << r;
+  }
+  for (double depth : {std::numeric_limits<double>::infinity(), 60.0}) {
+    for (double r : {300.0, 900.0, 2400.0}) {
+      const double dt = std::min(0.2, 0.4 * kPi / sw::history_cutoff_omega(c, r, 300.0, depth));
+      const auto h = sw::exact_elevation_history(c, r, dt, static_cast<std::size_t>(300.0 / dt) + 1, depth);
+      double peak = 0.0;
+      for (std::size_t m = 0; m < h.size(); m += h.size() / 25) {
+        const double t = static_cast<double>(m) * dt, exact = sw::exact_elevation(c, r, t, depth);
+        peak = std::max(peak, std::abs(exact));
+        EXPECT_NEAR(h[m], exact, 1e-4 * c.height) << "r = " << r << ", t = " << t << ", depth = " << depth;
+      }
+      EXPECT_GT(peak, 0.01 * c.height);  // the packet has passed within the record
+    }
+  }
+  // A step too coarse for the waves met is refused, naming the step.
+  try {
+    (void)sw::exact_elevation_history(c, 150.0, 2.0, 100);
+    ADD_FAILURE() << "no refusal";
+  } catch (const seakeep::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dt"), std::string::npos) << e.what();
+  }
+}

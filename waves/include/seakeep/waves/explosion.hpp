@@ -137,6 +137,22 @@ LocalWave far_field_local_wave(const Crater& crater, double r, double t,
 double exact_elevation(const Crater& crater, double r, double t,
                        double depth = std::numeric_limits<double>::infinity(), double g = core::kGravity);
 
+// The same exact field at one range r for the times t_n = n dt, n = 0 .. count-1, all at once
+// (docs/theory/waves.md "Exact field at one range"): with k = k(omega) the integral becomes a
+// cosine transform, eta(r, t) = -eta0 R0 integral_0^inf J3(k R0) J0(k r) cos(omega t) / c_g domega,
+// summed by the trapezoidal rule on a uniform omega grid with one FFT. Frequencies above those
+// that reach r by the last time (group velocity |r - R0| / t) are switched off by a C-infinity
+// taper, and the grid's period is six times the record, so that the aliased copies of the record
+// (Poisson summation) are negligible. O(count log count) against count calls of exact_elevation;
+// within 1e-6 of the crater height of it (explosion_history_test). InputError for r <= 0, dt <= 0
+// or a step too coarse for the waves that reach r.
+std::vector<double> exact_elevation_history(const Crater& crater, double r, double dt, std::size_t count,
+                                            double depth = std::numeric_limits<double>::infinity(),
+                                            double g = core::kGravity);
+// The highest frequency exact_elevation_history keeps at range r for a record of duration T [rad/s].
+double history_cutoff_omega(const Crater& crater, double r, double duration,
+                            double depth = std::numeric_limits<double>::infinity(), double g = core::kGravity);
+
 // A craft moving from (x0, y0) relative to the burst (earth axes) at speed U with course angle
 // `course` [rad] from the earth x axis: elevation at its origin and its linear responses, from
 // the far field seen as a locally plane wave arriving radially (docs/theory/waves.md "Wave field
