@@ -109,8 +109,9 @@ RunOutput run(const CraftModel& m, const RunOptions& o) {
   const double steps = std::floor(o.duration / o.dt * (1.0 + 1e-12));
   if (steps < 1.0 || steps > 1e8)
     throw core::InputError("simulate", "dt", "duration / dt gives " + core::csv_number(steps) + " steps (1 to 1e8 allowed)");
+  if (!(o.start >= 0.0) || !std::isfinite(o.start)) throw core::InputError("simulate", "start", "must be >= 0");
   std::vector<double> times;
-  for (long j = 0; j <= static_cast<long>(steps); ++j) times.push_back(static_cast<double>(j) * o.dt);
+  for (long j = 0; j <= static_cast<long>(steps); ++j) times.push_back(o.start + static_cast<double>(j) * o.dt);
   RunOutput out;
   out.columns = columns(m);
   long calls = 0;
@@ -127,6 +128,7 @@ RunOutput run(const CraftModel& m, const RunOptions& o) {
     derivatives(m, y, dy, t, nullptr, mem);
   };
   State y = equilibrium_state(m);
+  y[6] = m.speed * o.start;
   Recorder rec(m, o, out, mem);
   accept(y, times.front());
   rec(y, times.front());

@@ -67,19 +67,18 @@ TEST(Convergence, Rk4MaximaConvergeAndDopri5Agrees) {
   EXPECT_NEAR(d.pressure, c.pressure, 1e-4 * c.pressure);
 }
 
-// Explosion table: at its nodes the interpolant is the exact Cauchy-Poisson elevation, and
-// between them (1 s, 10 m steps; waves of ~140 m and ~9.5 s there) within 3 % of the local
-// peak (Kajiura 1963; waves::exact_elevation). Slow: exact_elevation costs ~10 ms a call.
+// Explosion table: at its nodes the interpolant is the record of waves::exact_elevation_history,
+// within 1e-4 of the crater height of the exact Cauchy-Poisson integral (Kajiura 1963;
+// waves::exact_elevation, its own accuracy), and between them (16 steps per period and per
+// wavelength of the shortest waves met) within 1 % of the local peak.
 TEST(ExplosionTable, ReproducesTheExactField) {
   timedomain::ExplosionTrack k;
   k.crater = {100.0, 5.0};
   k.burst_x = -600.0;
   k.duration = 82.0;
-  k.dt = 1.0;
   k.half_width = 50.0;
-  k.points = 11;
   const timedomain::ExplosionField f(k);
-  EXPECT_NEAR(f.elevation(0.0, 0.0, 80.0), waves::exact_elevation(k.crater, 600.0, 80.0), 1e-12);
+  EXPECT_NEAR(f.elevation(0.0, 0.0, 80.0), waves::exact_elevation(k.crater, 600.0, 80.0), 1e-4 * k.crater.height);
   double peak = 0.0, err = 0.0;
   for (double r = 570.0; r <= 630.0; r += 3.3)
     for (double t = 75.0; t <= 80.0; t += 0.7) {
@@ -87,10 +86,10 @@ TEST(ExplosionTable, ReproducesTheExactField) {
       peak = std::max(peak, std::abs(exact));
       err = std::max(err, std::abs(f.elevation(r - 600.0, 0.0, t) - exact));
     }
-  std::printf("explosion table: largest error %.3g m of a peak %.3g m\n", err, peak);
+  std::printf("explosion table: largest error %.3g m of a peak %.3g m over %zu ranges\n", err, peak, f.ranges());
   EXPECT_GT(peak, 0.01);
-  EXPECT_LT(err, 0.03 * peak);
-  EXPECT_EQ(f.elevation(300.0, 0.0, 80.0), 0.0);  // outside the window
+  EXPECT_LT(err, 0.01 * peak);
+  EXPECT_EQ(f.elevation(300.0, 0.0, 80.0), 0.0);  // outside the grid
 }
 
 }  // namespace

@@ -13,7 +13,10 @@
 namespace seakeep::timedomain {
 
 struct RunOptions {
-  double duration = 100.0, dt = 0.05;  // s
+  double duration = 100.0, dt = 0.05;  // s: simulated time from the start, output step
+  // Time of the first row [s] on the wave field's clock: the craft is at its calm-water
+  // equilibrium there, on its nominal track (X = U start).
+  double start = 0.0;
   std::string integrator = "dopri5";   // "dopri5" | "rk4"
   double absolute_tolerance = 1e-8, relative_tolerance = 1e-7;  // dopri5 (per state; pressures are ~1e4 Pa)
   std::vector<std::string> cell_names, seal_names;              // for the event messages

@@ -63,20 +63,24 @@ class SolitaryField final : public WaveField {
   double h_, alpha_, c_, cos_, sin_, t0_, s0_;
 };
 
-// The exact linear Cauchy-Poisson field of an explosion crater (waves::exact_elevation; Kajiura
-// 1963), radially symmetric about the burst at (X_b, Y_b). exact_elevation is an integral, far too
-// slow for every force evaluation, so it is tabulated once along the craft's nominal track: at
-// every time t_j a range window r_track(t_j) + [-half_width, half_width] of `points` ranges,
-// interpolated bicubically (Catmull-Rom in r and t); outside the window the field is zero.
+// The exact linear Cauchy-Poisson field of an explosion crater (Kajiura 1963), radially symmetric
+// about the burst at (X_b, Y_b). It is tabulated once on ranges r_j covering the craft's nominal
+// track +- half_width, each range's record from one FFT (waves::exact_elevation_history) up to the
+// last time the track is near it. Each range has its own time step and the spacing of the ranges
+// varies, both set by the shortest waves met there (steps_per_wave per period and per
+// wavelength). The field is interpolated by Catmull-Rom in t on each range and by the C1 cubic
+// Hermite with Catmull-Rom tangents across the ranges, its derivatives those of the interpolant;
+// the record is even in t, which gives the stencil its row before t = 0. Outside the table, and at t <= 0, the field is zero.
 struct ExplosionTrack {
   waves::Crater crater;
   double depth = std::numeric_limits<double>::infinity();
   double g = 9.80665;
   double burst_x = 0.0, burst_y = 0.0;  // burst position in earth axes [m]
   double speed = 0.0;                   // the craft's nominal speed along +X [m/s]
-  double duration = 0.0, dt = 0.25;     // table times 0 .. duration step dt [s]
-  double half_width = 100.0;            // [m]
-  int points = 41;
+  double start = 0.0, duration = 0.0;   // the track's times start .. duration [s]; records from t = 0
+  double half_width = 100.0;            // reach of the craft's points around G [m]
+  double steps_per_wave = 16.0;         // grid steps per period and per wavelength
+  double max_dt = 1.0, max_dr = 20.0;   // caps on the steps [s, m]
   int threads = 0;                      // tabulation workers (the table does not depend on it)
 };
 
@@ -84,13 +88,16 @@ class ExplosionField final : public WaveField {
  public:
   explicit ExplosionField(const ExplosionTrack& track);
   WaveSample at(double x, double y, double t) const override;
+  std::size_t ranges() const { return r_.size(); }  // ranges of the table
+  std::size_t values() const { return eta_.size(); }
 
  private:
-  double table(double r, double t) const;  // eta(r, t), 0 outside the window
+  // eta(r_j, t) and its rate by Catmull-Rom; false beyond the record.
+  bool column(std::size_t j, double t, double& value, double& rate) const;
   ExplosionTrack k_;
-  int nt_ = 0;
-  double dr_ = 0.0;
-  std::vector<double> eta_;  // nt_ x points, row-major
+  std::vector<double> r_, dt_;                  // each range and its time step
+  std::vector<std::size_t> first_, length_;     // offset and rows of each record in eta_
+  std::vector<double> eta_;
 };
 
 }  // namespace seakeep::timedomain
