@@ -37,6 +37,7 @@ struct EnvelopeArgs {
   std::string case_file, yields, ranges, headings, speeds = "0", criteria, output;
   std::optional<double> depth, burst_depth, duration;
   double dt = 0.05;
+  std::string integrator = "rk4";
   int threads = 0;
 };
 
@@ -56,9 +57,11 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return out;
 }
 
-// The time-domain simulator of the case (seakeeping::simulate, docs/simulation.md).
+// The time-domain simulator of the case (seakeeping::simulate, docs/simulation.md), with the
+// craft's set-up shared by the runs of each speed.
 seakeeping::Simulator make_simulator(const seakeeping::RaoCase& c) {
-  return [&c](const seakeeping::SimulationRequest& q) { return seakeeping::simulate(c, q); };
+  auto session = std::make_shared<const seakeeping::SimulationSession>(c);
+  return [session](const seakeeping::SimulationRequest& q) { return session->run(q); };
 }
 
 // Polar figure of the safe stand-offs of one yield and speed against heading: survival and
@@ -104,6 +107,7 @@ void run_envelope_command(const EnvelopeArgs& a) {
   s.burst_depth = a.burst_depth;
   s.duration = a.duration;
   s.dt = a.dt;
+  s.integrator = a.integrator;
   s.threads = a.threads;
   s.validate();
   const seakeeping::EnvelopeCriteria criteria =
@@ -155,7 +159,9 @@ void register_envelope(CLI::App& app, Action& action) {
   cmd->add_option("--burst-depth", a->burst_depth, "Burst depth [m], negative below the surface (default: the correlations')");
   cmd->add_option("--criteria", a->criteria, "Criteria TOML (docs/envelope.md; default: the cited defaults)");
   cmd->add_option("--duration", a->duration, "Simulated time per run [s] (default: from the waves' arrival, docs/envelope.md)");
-  cmd->add_option("--dt", a->dt, "Output step [s] (default 0.05)");
+  cmd->add_option("--dt", a->dt, "Output step, and the fixed step of rk4 [s] (default 0.05)");
+  cmd->add_option("--integrator", a->integrator, "rk4 (fixed step, default) or dopri5 (adaptive)")
+      ->check(CLI::IsMember({"rk4", "dopri5"}));
   cmd->add_option("--threads", a->threads, "Worker threads over runs (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_option("-o,--output", a->output, "Output directory (envelope.csv, summary.json, worst_*kt.csv, figures)")->required();
   cmd->callback([&action, a] { action = [a] { run_envelope_command(*a); }; });

@@ -25,7 +25,7 @@ namespace {
 struct SimulateArgs {
   std::string case_file, output, wave = "regular", spectrum = "jonswap", integrator = "dopri5", memory = "cummins";
   double height = 0.0, period = 0.0, depth = 0.0, crest_time = 0.0, yield_kt = 0.0, range = 0.0, burst_depth = 0.0;
-  double hs = 0.0, tp = 0.0, gamma = 3.3, speed = 0.0, heading = 180.0, duration = 0.0, dt = 0.0, ramp_cycles = 3.0;
+  double hs = 0.0, tp = 0.0, gamma = 3.3, speed = 0.0, heading = 180.0, duration = 0.0, dt = 0.0, ramp_cycles = 3.0, start = 0.0;
   double constant_omega = 0.0, course_period = 20.0;
   unsigned seed = 1;
   int threads = 0;
@@ -93,6 +93,7 @@ void run_simulate(const SimulateArgs& a, const CLI::App& cmd) {
   q.speed = a.speed;
   q.heading = a.heading * core::kPi / 180.0;
   q.duration = a.duration;
+  q.start_time = a.start;
   q.dt = a.dt;
   q.integrator = a.integrator;
   q.memory = a.memory;
@@ -158,6 +159,7 @@ void register_simulate(CLI::App& app, Action& action) {
   cmd->add_option("--speed", a->speed, "Craft speed held by the thrust [m/s]")->required();
   cmd->add_option("--heading", a->heading, "Wave heading [deg]: 180 = head seas (default 180)");
   cmd->add_option("--duration", a->duration, "Simulated time [s]")->required();
+  cmd->add_option("--start", a->start, "Time of the first row on the waves' clock [s] (explosion: from the burst; default 0)");
   cmd->add_option("--dt", a->dt, "Output step, and the fixed step of rk4 [s]")->required();
   cmd->add_option("--integrator", a->integrator, "dopri5 (adaptive, default) or rk4 (fixed step, seed 000)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));

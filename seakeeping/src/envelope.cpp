@@ -171,7 +171,7 @@ ExplosionTiming explosion_timing(const EnvelopeStudy& s, const EnvelopePoint& p)
   return t;
 }
 
-SimulationRequest envelope_request(const EnvelopeStudy& s, const EnvelopePoint& p, double duration) {
+SimulationRequest envelope_request(const EnvelopeStudy& s, const EnvelopePoint& p, double start, double duration) {
   SimulationRequest r;
   r.wave.kind = WaveTrain::Kind::Explosion;
   r.wave.yield_kt = p.yield_kt;
@@ -180,8 +180,10 @@ SimulationRequest envelope_request(const EnvelopeStudy& s, const EnvelopePoint& 
   r.wave.burst_depth = s.burst_depth;
   r.speed = p.speed;
   r.heading = p.heading;
+  r.start_time = start;
   r.duration = duration;
   r.dt = s.dt;
+  r.integrator = s.integrator;
   r.threads = 1;  // the study is parallel over runs
   return r;
 }
@@ -272,14 +274,18 @@ EnvelopeResult run_envelope(const EnvelopeStudy& study, const EnvelopeCriteria& 
         EnvelopeRun& run = out.runs[i];
         run.point = matrix[i];
         run.timing = explosion_timing(study, run.point);
-        run.duration = study.duration ? *study.duration : run.timing.duration;
+        // Before the front the craft lies at rest in waves below a tenth of the packet's: the run
+        // starts a start-up before it (or before the end, when the front never catches the craft).
+        run.start = study.duration ? 0.0
+                                   : std::max(0.0, std::min(run.timing.front, run.timing.duration) - study.startup);
+        run.duration = study.duration ? *study.duration : run.timing.duration - run.start;
         run.warnings = run.timing.wave.warnings;
-        if (run.timing.front < study.startup)
+        if (run.start == 0.0 && run.timing.front < study.startup)
           run.warnings.push_back("the leading waves arrive at " + core::check::number(run.timing.front) +
                                  " s, within the start-up of " + core::check::number(study.startup) + " s");
-        if (std::isfinite(run.timing.end) && run.timing.end > run.duration)
+        if (std::isfinite(run.timing.end) && run.timing.end > run.start + run.duration)
           run.warnings.push_back("the run ends before the leading packet has passed (" + core::check::number(run.timing.end) + " s)");
-        SimulationResult result = simulator(envelope_request(study, run.point, run.duration));
+        SimulationResult result = simulator(envelope_request(study, run.point, run.start, run.duration));
         run.assessment = assess_run(result, criteria);
         run.warnings.insert(run.warnings.end(), result.warnings.begin(), result.warnings.end());
         const std::size_t y = i / per_yield;

@@ -63,13 +63,13 @@ std::string envelope_csv(const EnvelopeResult& r) {
   std::string out = "# seakeep envelope: " + r.criteria.title +
                     "; heading in deg (180 = head seas); maxima of |x| (minima for cushion pressure and wet-deck clearance);"
                     " utilisation = fraction of the level's limits used\n"
-                    "yield_kt,range_m,heading_deg,speed_m_s,duration_s";
+                    "yield_kt,range_m,heading_deg,speed_m_s,start_s,duration_s";
   for (EnvelopeQuantity q : kAllEnvelopeQuantities) out += "," + measure_column(q).first;
   out += ",survival_utilisation,operability_utilisation,verdict,deciding_criterion,decided_at_s\n";
   for (const EnvelopeRun& run : r.runs) {
     const RunAssessment& a = run.assessment;
     out += csv_number(run.point.yield_kt) + "," + csv_number(run.point.range) + "," + csv_number(run.point.heading * kDeg) + "," +
-           csv_number(run.point.speed) + "," + csv_number(run.duration);
+           csv_number(run.point.speed) + "," + csv_number(run.start) + "," + csv_number(run.duration);
     for (EnvelopeQuantity q : kAllEnvelopeQuantities) out += "," + cell(a.measures[static_cast<std::size_t>(q)] * measure_column(q).second);
     out += "," + cell(a.survival_utilisation) + "," + cell(a.operability_utilisation) + "," + to_string(a.verdict) + "," +
            (a.deciding ? to_string(*a.deciding) : "") + "," + cell(a.decided_at) + "\n";

@@ -6,7 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 
 #include "load_hull.hpp"
 #include "simulation_model.hpp"
@@ -14,6 +18,7 @@
 #include "seakeep/core/error.hpp"
 #include "seakeep/core/frequency.hpp"
 #include "seakeep/core/number_format.hpp"
+#include "seakeep/core/validate.hpp"
 #include "seakeep/seakeeping/solve.hpp"
 #include "seakeep/waves/spectrum.hpp"
 
@@ -45,6 +50,7 @@ void validate(const SimulationRequest& q) {
   check(std::isfinite(q.heading), "heading", "must be finite");
   check(std::isfinite(q.duration) && q.duration > 0.0, "duration", "must be positive");
   check(std::isfinite(q.dt) && q.dt > 0.0 && q.dt <= q.duration, "dt", "must be positive and not above the duration");
+  check(std::isfinite(q.start_time) && q.start_time >= 0.0, "start_time", "must be finite and >= 0");
   check(q.integrator == "dopri5" || q.integrator == "rk4", "integrator", "'" + q.integrator + "' is not one of dopri5, rk4");
   check(q.memory == "cummins" || q.memory == "constant", "memory", "'" + q.memory + "' is not one of cummins, constant");
   check(!q.constant_omega || (std::isfinite(*q.constant_omega) && *q.constant_omega > 0.0), "constant_omega", "must be positive");
@@ -82,8 +88,10 @@ struct CoefficientCondition {
   double omega = 0.0, heading = 0.0;
 };
 
+// The wave train along the track. `duration` comes in as the run's end time and may be shortened
+// (an explosion run ends where the craft enters the crater's near field).
 std::shared_ptr<const WaveField> wave_field(const RaoCase& c, const SimulationRequest& q, double length, double encounter,
-                                            std::vector<std::string>& warnings) {
+                                            std::vector<std::string>& warnings, double& duration) {
   const WaveTrain& w = q.wave;
   const double g = c.fluid.g;
   switch (w.kind) {
@@ -116,17 +124,27 @@ std::shared_ptr<const WaveField> wave_field(const RaoCase& c, const SimulationRe
       t.burst_x = -w.range * std::cos(q.heading);
       t.burst_y = -w.range * std::sin(q.heading);
       t.speed = q.speed;
-      t.duration = q.duration + q.dt;
-      // Table steps from the shortest waves met by the end of the run: deep-water group velocity
-      // r / t gives k = g t^2 / (4 r^2) at the nearest range; 16 steps per wavelength and per
-      // encounter period (exact_elevation costs ~10 ms a call, so the table is kept lean).
-      const double r_min = std::max(0.5 * w.range, w.range - q.speed * q.duration), t_end = q.duration + q.dt;
-      const double k_max = g * t_end * t_end / (4.0 * r_min * r_min);
-      const double we_max = std::sqrt(g * k_max) + k_max * q.speed;
-      t.dt = std::clamp(2.0 * core::kPi / we_max / 16.0, 0.02, 1.0);
       t.half_width = 0.75 * length + 20.0;
-      const double dr = std::clamp(2.0 * core::kPi / k_max / 16.0, 1.0, 20.0);
-      t.points = std::max(8, static_cast<int>(std::ceil(2.0 * t.half_width / dr)) + 1);
+      const double r0 = t.crater.radius;
+      // The linear field does not hold in the crater's near field, where the waves break (Le
+      // Mehaute 1971): the run stops when a point of the craft comes within 2 R0 of the burst.
+      const double near = kNearFieldRadii * r0 + t.half_width;
+      if (w.range <= near)
+        throw core::InputError("simulate", "range", "stand-off " + core::check::number(w.range) + " m is within " +
+                                                        core::check::number(near) + " m of the burst: " +
+                                                        core::check::number(kNearFieldRadii) + " crater radii (R0 = " +
+                                                        core::check::number(r0) + " m) plus the craft's reach");
+      if (q.speed > 0.0 && std::abs(t.burst_y) < near && t.burst_x > 0.0) {
+        const double t_near = (t.burst_x - std::sqrt(near * near - t.burst_y * t.burst_y)) / q.speed;
+        if (t_near < duration) {
+          duration = q.start_time + std::floor((t_near - q.start_time) / q.dt) * q.dt;
+          warnings.push_back("the run ends at t = " + core::check::number(duration) + " s, where the craft comes within " +
+                             core::check::number(kNearFieldRadii) + " crater radii (R0 = " + core::check::number(r0) +
+                             " m) of the burst: the linear field does not hold nearer");
+        }
+      }
+      t.start = q.start_time;
+      t.duration = duration + q.dt;
       t.threads = q.threads;
       return std::make_shared<timedomain::ExplosionField>(t);
     }
@@ -170,12 +188,21 @@ double natural_omega(const RaoResult& r) {
 
 }  // namespace
 
-PreparedSimulation prepare_simulation(const RaoCase& c, const SimulationRequest& q) {
+namespace {
+
+// The craft's half of the set-up, which does not depend on the wave train unless it is regular
+// (then solve() runs at the wave itself and the strip exciting force is added in finish()).
+struct CraftSetup {
+  timedomain::CraftModel model;  // calm water, equilibrium loads in place
+  ConditionResult condition;     // the solve() condition at the run's speed
+  std::vector<std::string> warnings, cell_names, seal_names;
+};
+
+CraftSetup setup_craft(const RaoCase& c, const SimulationRequest& q) {
   validate(q);
   const bool has_hull = c.has_hull();
   if (!has_hull && !c.cushion) throw core::InputError(c.path, "hull", "nothing to simulate: the case has no hull and no [cushion]");
-  PreparedSimulation prep;
-  SimulationResult& out = prep.result;
+  CraftSetup out;
   if (c.foils) out.warnings.push_back("the time-domain model has no foils: the case's [foils] are left out");
 
   // One solve() at the run's speed: at the regular wave itself, or at a frequency whose encounter
@@ -229,21 +256,6 @@ PreparedSimulation prepare_simulation(const RaoCase& c, const SimulationRequest&
   if (m.cushion) m.cushion->one_sided_seals = q.one_sided_seals;
   m.course_period = q.course_keeping_period;
   const double length = m.x_bow - m.x_stern;
-  const ConditionResult& k = r.conditions.front();
-  m.wave = wave_field(c, q, length, k.forces.omega_e, out.warnings);
-  if (regular) {
-    // The strip theory's exciting force beyond the instantaneous sections' long-wave
-    // Froude-Krylov force, ramped like the wave (e^{i |omega_e| t}, crest at G at t = 0).
-    timedomain::LinearExcitation x;
-    x.force = excitation_correction(m, k);
-    x.omega = std::abs(k.forces.omega_e);
-    x.amplitude = 0.5 * q.wave.height;
-    m.excitation.push_back(x);
-    const auto waves = std::static_pointer_cast<const timedomain::ComponentWaves>(m.wave);
-    m.excitation_ramp = [waves](double t) { return waves->ramp(t); };
-  } else if (has_hull && q.wave.kind != WaveTrain::Kind::Calm) {
-    out.warnings.push_back("the sidehulls' wave force is the long-wave Froude-Krylov force on the instantaneous sections: the strip theory's diffraction correction is applied to regular waves only");
-  }
   const timedomain::BalanceReport bal = timedomain::balance(m, std::max(length, 1.0));
   if (bal.moment > 1e-6 || bal.force > 1e-6)
     out.warnings.push_back("the equilibrium leaves a residual load (" + core::csv_number(bal.force) + " W, " +
@@ -251,28 +263,106 @@ PreparedSimulation prepare_simulation(const RaoCase& c, const SimulationRequest&
   if (bal.flow > 1e-6)
     out.warnings.push_back("the equilibrium's flow balance is closed by a constant flow of " + core::csv_number(bal.flow) +
                            " of the fan flow");
+  if (r.cushion) {
+    for (const auto& cell : r.cushion->craft.cells) out.cell_names.push_back(cell.name);
+    for (const auto& s : r.cushion->craft.seals) out.seal_names.push_back(s.name);
+  }
+  out.condition = r.conditions.front();
+  out.model = std::move(m);
+  return out;
+}
 
+// The run's half: the wave train along the track (and for a regular wave the strip theory's
+// exciting force beyond the instantaneous Froude-Krylov force) and the run options.
+PreparedSimulation finish(const CraftSetup& craft, const RaoCase& c, const SimulationRequest& q) {
+  PreparedSimulation prep;
+  SimulationResult& out = prep.result;
+  out.warnings = craft.warnings;
+  timedomain::CraftModel m = craft.model;
+  const double length = m.x_bow - m.x_stern;
+  const ConditionResult& k = craft.condition;
+  double end = q.start_time + q.duration;
+  m.wave = wave_field(c, q, length, k.forces.omega_e, out.warnings, end);
+  if (end - q.start_time < q.dt)
+    throw core::InputError("simulate", "start_time", "the craft is in the crater's near field before the start");
+  if (q.wave.kind == WaveTrain::Kind::Regular) {
+    // Ramped like the wave (e^{i |omega_e| t}, crest at G at t = 0).
+    timedomain::LinearExcitation x;
+    x.force = excitation_correction(m, k);
+    x.omega = std::abs(k.forces.omega_e);
+    x.amplitude = 0.5 * q.wave.height;
+    m.excitation.push_back(x);
+    const auto waves = std::static_pointer_cast<const timedomain::ComponentWaves>(m.wave);
+    m.excitation_ramp = [waves](double t) { return waves->ramp(t); };
+  } else if (c.has_hull() && q.wave.kind != WaveTrain::Kind::Calm) {
+    out.warnings.push_back("the sidehulls' wave force is the long-wave Froude-Krylov force on the instantaneous sections: the strip theory's diffraction correction is applied to regular waves only");
+  }
   timedomain::RunOptions o;
-  o.duration = q.duration;
+  o.start = q.start_time;
+  o.duration = end - q.start_time;
   o.dt = q.dt;
   o.integrator = q.integrator;
-  if (r.cushion) {
-    for (const auto& cell : r.cushion->craft.cells) o.cell_names.push_back(cell.name);
-    for (const auto& s : r.cushion->craft.seals) o.seal_names.push_back(s.name);
-  }
+  o.cell_names = craft.cell_names;
+  o.seal_names = craft.seal_names;
   prep.model = std::move(m);
   prep.options = std::move(o);
   return prep;
 }
 
-SimulationResult simulate(const RaoCase& c, const SimulationRequest& q) {
-  PreparedSimulation prep = prepare_simulation(c, q);
+SimulationResult run_prepared(PreparedSimulation prep) {
   SimulationResult out = std::move(prep.result);
   timedomain::RunOutput run = timedomain::run(prep.model, prep.options);
   out.columns = std::move(run.columns);
   out.rows = std::move(run.rows);
   out.events = std::move(run.events);
   return out;
+}
+
+}  // namespace
+
+PreparedSimulation prepare_simulation(const RaoCase& c, const SimulationRequest& q) {
+  return finish(setup_craft(c, q), c, q);
+}
+
+SimulationResult simulate(const RaoCase& c, const SimulationRequest& q) { return run_prepared(prepare_simulation(c, q)); }
+
+// One craft set-up per speed and set-up options; the first run of a key builds it while the
+// others of that key wait on its future.
+struct SimulationSession::Impl {
+  RaoCase c;
+  std::mutex mutex;
+  using Key = std::tuple<double, std::string, std::optional<double>, bool, double>;
+  std::map<Key, std::shared_future<std::shared_ptr<const CraftSetup>>> setups;
+};
+
+SimulationSession::SimulationSession(RaoCase c) : impl_(std::make_shared<Impl>()) { impl_->c = std::move(c); }
+
+SimulationResult SimulationSession::run(const SimulationRequest& q) const {
+  if (q.wave.kind == WaveTrain::Kind::Regular) return simulate(impl_->c, q);  // solve() at the wave
+  validate(q);
+  const Impl::Key key{q.speed, q.memory, q.constant_omega, q.one_sided_seals, q.course_keeping_period};
+  std::promise<std::shared_ptr<const CraftSetup>> promise;
+  std::shared_future<std::shared_ptr<const CraftSetup>> future;
+  bool build = false;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    auto it = impl_->setups.find(key);
+    if (it == impl_->setups.end()) {
+      future = promise.get_future().share();
+      impl_->setups.emplace(key, future);
+      build = true;
+    } else {
+      future = it->second;
+    }
+  }
+  if (build) {
+    try {
+      promise.set_value(std::make_shared<const CraftSetup>(setup_craft(impl_->c, q)));
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return run_prepared(finish(*future.get(), impl_->c, q));
 }
 
 }  // namespace seakeep::seakeeping

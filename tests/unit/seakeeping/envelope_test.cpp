@@ -91,7 +91,7 @@ sk::SimulationResult linear_model(const sk::SimulationRequest& q) {
                "wet_deck_clearance", "seal_lift_off"};
   const auto n = static_cast<std::size_t>(std::floor(q.duration / q.dt + 1e-9)) + 1;
   for (std::size_t j = 0; j < n; ++j) {
-    const double t = static_cast<double>(j) * q.dt, s = (t - tc) / tau, e = std::exp(-s * s);
+    const double t = q.start_time + static_cast<double>(j) * q.dt, s = (t - tc) / tau, e = std::exp(-s * s);
     const double g = e * std::sin(w * (t - tc));
     const double dg = e * (w * std::cos(w * (t - tc)) - 2.0 * s / tau * std::sin(w * (t - tc)));
     // g'' of e sin(w x): e [(4 s^2/tau^2 - 2/tau^2 - w^2) sin - 4 w s/tau cos]
@@ -323,10 +323,11 @@ TEST(EnvelopeStudy, ArrivalTimesFollowTheGroupVelocity) {
   const auto ta = sk::explosion_timing(s, away);
   EXPECT_TRUE(std::isinf(ta.peak) && std::isinf(ta.end));
   EXPECT_NEAR(ta.duration, t0.duration, 1e-9);
-  const auto q = sk::envelope_request(s, head, 123.0);
+  const auto q = sk::envelope_request(s, head, 7.0, 123.0);
   EXPECT_EQ(q.wave.kind, sk::WaveTrain::Kind::Explosion);
   EXPECT_EQ(q.wave.yield_kt, 1.0);
   EXPECT_EQ(q.wave.range, 2286.0);
+  EXPECT_EQ(q.start_time, 7.0);
   EXPECT_EQ(q.duration, 123.0);
   EXPECT_EQ(q.heading, kPi);
   EXPECT_EQ(q.speed, 25.72222);
@@ -353,7 +354,7 @@ TEST(EnvelopeStudy, AnalyticModelTableWorstRunsAndThreadIndependence) {
   EXPECT_EQ(line[0], '#');
   std::getline(csv, line);
   EXPECT_EQ(line,
-            "yield_kt,range_m,heading_deg,speed_m_s,duration_s,heave_max_m,pitch_max_deg,roll_max_deg,"
+            "yield_kt,range_m,heading_deg,speed_m_s,start_s,duration_s,heave_max_m,pitch_max_deg,roll_max_deg,"
             "vertical_acceleration_max_g,cushion_pressure_min_pa,wet_deck_clearance_min_m,seal_lift_off_max,"
             "survival_utilisation,operability_utilisation,verdict,deciding_criterion,decided_at_s");
   const auto matrix = sk::envelope_matrix(base);
@@ -363,7 +364,7 @@ TEST(EnvelopeStudy, AnalyticModelTableWorstRunsAndThreadIndependence) {
     const sk::EnvelopeRun& run = r1.runs[i];
     EXPECT_EQ(run.point.yield_kt, matrix[i].yield_kt);
     EXPECT_EQ(run.point.range, matrix[i].range);
-    const sk::SimulationResult m = linear_model(sk::envelope_request(base, matrix[i], 240.0));
+    const sk::SimulationResult m = linear_model(sk::envelope_request(base, matrix[i], 0.0, 240.0));
     double heave = 0.0, p = 1e300;
     for (const auto& row : m.rows) {
       heave = std::max(heave, std::abs(row[3]));
@@ -371,6 +372,7 @@ TEST(EnvelopeStudy, AnalyticModelTableWorstRunsAndThreadIndependence) {
     }
     EXPECT_EQ(run.assessment.measures[0], heave);
     EXPECT_EQ(run.assessment.measures[4], p);
+    EXPECT_EQ(run.start, 0.0);  // a given --duration starts at the burst
     EXPECT_EQ(run.duration, 240.0);
     seen.insert(run.assessment.verdict);
     std::getline(csv, line);
@@ -393,7 +395,7 @@ TEST(EnvelopeStudy, AnalyticModelTableWorstRunsAndThreadIndependence) {
         EXPECT_LE(a.survival_utilisation, w.survival_utilisation);
       }
     }
-    EXPECT_EQ(r1.worst_history[y].rows, linear_model(sk::envelope_request(base, r1.runs[r1.worst[y]].point, 240.0)).rows);
+    EXPECT_EQ(r1.worst_history[y].rows, linear_model(sk::envelope_request(base, r1.runs[r1.worst[y]].point, 0.0, 240.0)).rows);
   }
 
   // A larger yield at the same stand-off, heading and speed is never safer (the model is linear in

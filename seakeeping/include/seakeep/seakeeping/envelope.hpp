@@ -29,7 +29,13 @@ struct EnvelopeStudy {
   std::optional<double> burst_depth;  // m, < 0 below the surface (--burst-depth); unset: the correlations' default
   std::optional<double> duration;     // s (--duration); unset: explosion_timing() per run
   double dt = 0.05;                   // s, output step (--dt)
-  double startup = 20.0;              // s: the simulation's settling time from its initial state
+  // rk4 (fixed dt) by default: the maxima at dt = 0.05 s agree with dopri5's (docs/envelope.md
+  // "Integration"), at a tenth of the cost (--integrator).
+  std::string integrator = "rk4";
+  // s: the simulation's settling time. Without --duration each run starts this long before the
+  // front of the waves meets the craft (at rest in calm water until then), and ends at the
+  // timing's duration; with --duration the runs start at the burst.
+  double startup = 20.0;
   int threads = 0;                    // workers over runs; 0 = all cores (--threads)
   // InputError naming the option (--yields, ...) for an empty list, a non-positive yield or
   // stand-off, a negative speed, a non-finite heading, dt <= 0, duration <= dt.
@@ -58,7 +64,7 @@ struct ExplosionTiming {
 ExplosionTiming explosion_timing(const EnvelopeStudy& study, const EnvelopePoint& point);
 
 // The simulation request of one run.
-SimulationRequest envelope_request(const EnvelopeStudy& study, const EnvelopePoint& point, double duration);
+SimulationRequest envelope_request(const EnvelopeStudy& study, const EnvelopePoint& point, double start, double duration);
 
 enum class Verdict { Safe = 0, OperabilityExceeded = 1, SurvivalExceeded = 2 };
 const char* to_string(Verdict v);  // "safe", "operability_exceeded", "survival_exceeded"
@@ -85,7 +91,9 @@ RunAssessment assess_run(const SimulationResult& result, const EnvelopeCriteria&
 struct EnvelopeRun {
   EnvelopePoint point;
   ExplosionTiming timing;
-  double duration = 0.0;  // s, simulated
+  // s: the run starts at `start` on the burst's clock (the start-up before the front's arrival,
+  // the craft at rest until then: run_envelope) and is simulated for `duration`.
+  double start = 0.0, duration = 0.0;
   RunAssessment assessment;
   std::vector<std::string> warnings;  // the simulation's and the timing's
 };

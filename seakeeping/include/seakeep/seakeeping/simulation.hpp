@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -38,11 +39,18 @@ struct WaveTrain {
   unsigned seed = 1;
 };
 
+// An explosion run ends when a point of the craft comes within this many crater radii of the
+// burst (a warning says so): nearer, the waves break and the linear field does not hold.
+inline constexpr double kNearFieldRadii = 2.0;
+
 struct SimulationRequest {
   WaveTrain wave;
   double speed = 0.0;                 // m/s, the calm-water speed held by the thrust model
   double heading = std::numbers::pi;  // rad, wave heading relative to the craft's course
-  double duration = 100.0;            // s
+  double duration = 100.0;            // s, simulated from start_time
+  // s: time of the first row on the waves' clock (the explosion's burst is t = 0; a regular wave's
+  // ramp starts at t = 0): the craft starts there at its calm-water equilibrium.
+  double start_time = 0.0;
   double dt = 0.05;                   // s: the output step, and the step of the fixed-step scheme
   std::string integrator = "dopri5";  // "dopri5" (adaptive Dormand-Prince) | "rk4" (fixed dt, seed 000)
   std::string memory = "cummins";     // "cummins" (retardation functions) | "constant" (seed 000's
@@ -76,5 +84,18 @@ struct SimulationResult {
 
 // Throws core::InputError for a request the case cannot run (no cushion and no hull, dt <= 0, ...).
 SimulationResult simulate(const RaoCase& c, const SimulationRequest& request);
+
+// Many runs of one case (the envelope study, parallel over runs): the craft's set-up (solve(),
+// the radiation memory, the equilibrium) is built once per speed and set-up options and shared;
+// each run adds its own wave train. run() gives simulate()'s result, and is thread-safe.
+class SimulationSession {
+ public:
+  explicit SimulationSession(RaoCase c);
+  SimulationResult run(const SimulationRequest& request) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
 
 }  // namespace seakeep::seakeeping
