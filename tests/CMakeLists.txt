@@ -217,6 +217,7 @@ seakeep_test(timedomain_tests
   LIBS seakeep::seakeeping seakeep::timedomain)
 seakeep_test(timedomain_slow_tests
   SOURCES unit/timedomain/rao_agreement_test.cpp unit/timedomain/convergence_test.cpp
+          unit/timedomain/seed_findings_test.cpp
   LIBS seakeep::seakeeping seakeep::timedomain
   LABELS slow)
 # slow: every shipped example case through `seakeep rao`, each output scanned for NaN/inf (issue 21)
