@@ -83,9 +83,9 @@ TEST(EnvelopeCli, CriteriaFileErrorsNameFileLineAndKey) {
 
 TEST(EnvelopeCli, SmallSesEnvelope) {
   // 0.5 and 2 kt at 7,500 and 15,000 ft (seed 000 Table 5's extremes), beam and head seas, 50 kt,
-  // 2 s runs at 0.25 s (the exact explosion field along the track costs ~2 s CPU per simulated
-  // second): the command's files and their consistency, not the physics (the waves arrive after
-  // ~70 s; the acceptance runs of issue 18 cover those). A 1 x 1 x 2 sub-envelope on one thread
+  // 2 s runs at 0.25 s from the burst (a given --duration starts there, start_s = 0): the
+  // command's files and their consistency, not the physics (the waves arrive after ~70 s; the
+  // acceptance runs of issue 18 cover those). A 1 x 1 x 2 sub-envelope on one thread
   // must give the same rows as the 2 x 2 x 2 one on two (any thread count, any matrix).
   const std::string tail = " --headings 90,180 --speeds 25.72222 --duration 2 --dt 0.25";
   const fs::path big = scratch() / "envelope_big", sub = scratch() / "envelope_sub";
@@ -106,8 +106,8 @@ TEST(EnvelopeCli, SmallSesEnvelope) {
   ASSERT_EQ(sub_rows.size(), 2u);
   EXPECT_EQ(rows[6], sub_rows[0]);  // matrix order: yield, stand-off, heading, speed
   EXPECT_EQ(rows[7], sub_rows[1]);
-  EXPECT_EQ(rows[0].rfind("0.5,2286,90,25.72222,2,", 0), 0u) << rows[0];
-  EXPECT_EQ(rows[3].rfind("0.5,4572,180,25.72222,2,", 0), 0u) << rows[3];
+  EXPECT_EQ(rows[0].rfind("0.5,2286,90,25.72222,0,2,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[3].rfind("0.5,4572,180,25.72222,0,2,", 0), 0u) << rows[3];
   const auto j = nlohmann::json::parse(slurp(big / "summary.json"));
   EXPECT_EQ(j["matrix"]["runs"].get<int>(), 8);
   EXPECT_EQ(j["verdicts"]["safe"].get<int>() + j["verdicts"]["operability_exceeded"].get<int>() +
