@@ -1,4 +1,4 @@
-// Two qualitative findings of Tetra Tech 1977 (seed 000) checked on the nonlinear time-domain model
+// Three qualitative findings of Tetra Tech 1977 (seed 000) checked on the nonlinear time-domain model
 // with the shipped 2000-ton SES (issue 18 acceptance; docs/seed_findings.md has the runs, the
 // numbers and the verdicts).
 //  (a) section 6.3, Fig. 17: at 50 kt in head seas, wavelength / cushion length 2.15, "very close
@@ -6,6 +6,8 @@
 //      shows the peak there but a bounded, periodic response (finding partly reproduced).
 //  (b) sections 6.2 (Table 3, Fig. 10) and 7.4: heave alleviation by the vent law of eq. 50 with
 //      c1 = -1.34 ft s^2 reduces the cushion pressure oscillation and the heave excursion.
+//  (c) section 7.3: in solitary waves at 50 kt the craft survives every heading at wave height /
+//      depth 0.15; at 0.3 only headings 0-90 deg, and head seas only hovering (reproduced).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,9 +19,11 @@
 #include <vector>
 
 #include "seakeep/core/constants.hpp"
+#include "seakeep/seakeeping/envelope_criteria.hpp"
 #include "seakeep/seakeeping/case_file.hpp"
 #include "seakeep/seakeeping/simulation.hpp"
 #include "seakeep/seakeeping/solve.hpp"
+#include "seakeep/waves/deterministic.hpp"
 
 namespace {
 
@@ -166,6 +170,120 @@ TEST(SeedFindings, HeaveAlleviationReducesHeaveAndPressureOscillation) {
   EXPECT_LE(reduction[0], 2.0 * linear_reduction);
   EXPECT_GT(reduction[1], 0.0);
   EXPECT_GT(reduction[2], 0.0);
+}
+
+// (c) S0 section 7.3, solitary waves (its eq. 60) of a 2-kt burst in 50 ft and 100 ft of water.
+// The crest meets the craft at the relative speed v = c - U cos(mu) along the wave's direction
+// (c = sqrt(g d)(1 + h / 2d)); where U cos(mu) >= c the craft outruns a wave from behind and never
+// meets it (S0's "outrun the waves"), so those headings are not run: SolitaryField would put the
+// crest at G from behind instead. The run starts when the wave at 50 m (the craft's reach) from G
+// is below 1 % of h (sech^2 = 0.01 at alpha |s| = 3), 30 s before that reaches the craft, and ends
+// 60 s after the crest's 1 % tail has left it.
+struct SolitaryOutcome {
+  bool met = false;            // U cos(mu) < c: the wave reaches the craft
+  bool survival = false;       // a survival criterion (cushion collapse, wet-deck impact) exceeded
+  double min_pressure = 0.0;   // Pa, lowest gauge pressure of every cell
+  double min_clearance = 0.0;  // m, lowest wet-deck clearance
+  double crest_at_g = 0.0;     // largest wave_cg / h: 1 when the crest passed G
+  double start_wave = 0.0;     // largest incident elevation / h at bow, G, stern in the first row
+};
+
+SolitaryOutcome solitary_run(const seakeeping::SimulationSession& session, double height, double depth,
+                             double heading_deg, double speed) {
+  const waves::SolitaryWave w(height, depth);
+  const double mu = heading_deg * kPi / 180.0, v = w.celerity() - speed * std::cos(mu);
+  SolitaryOutcome o;
+  o.met = v > 0.0;
+  if (!o.met) return o;
+  const double reach = (3.0 / w.alpha() + 50.0) / v;
+  seakeeping::SimulationRequest q;
+  q.wave.kind = seakeeping::WaveTrain::Kind::Solitary;
+  q.wave.height = height;
+  q.wave.depth = depth;
+  q.wave.crest_time = 30.0 + reach;
+  q.speed = speed;
+  q.heading = mu;
+  q.duration = q.wave.crest_time + reach + 60.0;
+  q.dt = 0.05;
+  q.integrator = "rk4";  // S0 section 5.3's scheme
+  q.threads = 1;
+  const auto r = session.run(q);
+
+  using seakeeping::EnvelopeQuantity;
+  o.min_pressure = std::numeric_limits<double>::infinity();
+  for (const auto& name : r.columns) {
+    if (name.rfind("cushion_pressure", 0) != 0) continue;
+    for (double p : r.column(name)) o.min_pressure = std::min(o.min_pressure, p);
+  }
+  const auto clearance = r.column("wet_deck_clearance"), wave = r.column("wave_cg");
+  o.min_clearance = *std::min_element(clearance.begin(), clearance.end());
+  o.crest_at_g = *std::max_element(wave.begin(), wave.end()) / height;
+  for (const char* name : {"wave_bow", "wave_cg", "wave_stern"}) o.start_wave = std::max(o.start_wave, r.column(name).front() / height);
+  // The survival limits of docs/envelope.md "Criteria" (seed 000 sections 2 and 7.2).
+  const auto criteria = seakeeping::default_envelope_criteria();
+  o.survival = seakeeping::exceeds(EnvelopeQuantity::CushionCollapse, o.min_pressure,
+                                   *criteria[EnvelopeQuantity::CushionCollapse].survival) ||
+               seakeeping::exceeds(EnvelopeQuantity::WetDeckImpact, o.min_clearance,
+                                   *criteria[EnvelopeQuantity::WetDeckImpact].survival);
+  std::printf("h %.3f m d %.2f m heading %5.1f U %5.2f: v %6.2f m/s  min p %7.0f Pa  min clearance %6.2f m  "
+              "crest at G %.2f  %s\n",
+              height, depth, heading_deg, speed, v, o.min_pressure, o.min_clearance, o.crest_at_g,
+              o.survival ? "NOT SURVIVED" : "survived");
+  return o;
+}
+
+constexpr double kShallow = 50.0 * kFt, kDeeper = 100.0 * kFt;  // S0 section 7.3's charge depths
+
+// S0 section 7.3: "for the cases of lower wave height / water depth ratio (0.14 and 0.15 in Table 8)
+// ... the craft is safe to run in any direction". Every heading 0-180 deg at 50 kt in 50 ft of
+// water (those the wave reaches are run), head and beam seas in 100 ft, and head seas hovering:
+// no survival criterion may be exceeded. The 100-ft head-sea run has the same crest height
+// (4.57 m) as the 50-ft, h/d = 0.3 one of the next test, which does not survive: what decides is
+// h/d, S0's "rather than the wave height itself" (the same h in deeper water is a longer wave,
+// 1/alpha = d sqrt(4d / 3h), met over a longer time).
+TEST(SeedFindings, ShallowWaterLowHeightOverDepthSurvivesEveryHeading) {
+  const double speed = 50.0 * kKnot, ratio = 0.15;
+  const seakeeping::SimulationSession session(ses());  // its set-up is built once per speed
+  int met = 0;
+  for (int k = 0; k <= 8; ++k) {
+    const auto o = solitary_run(session, ratio * kShallow, kShallow, 22.5 * k, speed);
+    if (!o.met) continue;
+    ++met;
+    EXPECT_LT(o.start_wave, 0.01) << 22.5 * k;
+    EXPECT_FALSE(o.survival) << "50 ft, heading " << 22.5 * k;
+    if (k >= 4) {
+      EXPECT_GT(o.crest_at_g, 0.99) << 22.5 * k;  // the crest did pass the craft
+    }
+  }
+  EXPECT_GE(met, 5);  // 67.5 .. 180 deg: U cos(mu) < c = 13.1 m/s
+  for (double heading : {90.0, 180.0}) EXPECT_FALSE(solitary_run(session, ratio * kDeeper, kDeeper, heading, speed).survival);
+  for (double depth : {kShallow, kDeeper}) EXPECT_FALSE(solitary_run(session, ratio * depth, depth, 180.0, 0.0).survival);
+}
+
+// S0 section 7.3: at wave height / depth 0.3 "the operation headings are limited only to stern
+// and following waves, or 0 to +-90 deg ... An additional feasible operation for survival ... is to
+// head into the waves (180 deg heading) in a hovering mode". In the model the deciding quantity is
+// the time the crest takes to pass, 1.76 / (alpha v) above half its height, against the craft's
+// pitch period of ~4.3 s (S0 section 6.3). At 50 kt into the waves it is 1.4 s (50 ft) and 2.5 s
+// (100 ft): the crest throws the bow up, the keels come out, the cushion vents, and the wet deck
+// strikes the crest under the stern, or the calm water behind it as the unsupported craft falls.
+// Hovering it is 4.0 s and 5.7 s and the craft contours the crest. At 90 deg and below v <= c and
+// the pitch is hardly excited. So: survived at every heading run up to 90 deg and hovering, not
+// survived at 112.5-180 deg, in both depths.
+TEST(SeedFindings, ShallowWaterHighHeightOverDepthHeadSeasOnlyHovering) {
+  const double speed = 50.0 * kKnot, ratio = 0.3;
+  const seakeeping::SimulationSession session(ses());  // its set-up is built once per speed
+  for (double depth : {kShallow, kDeeper}) {
+    for (double heading : {67.5, 90.0, 112.5, 135.0, 157.5, 180.0}) {
+      const auto o = solitary_run(session, ratio * depth, depth, heading, speed);
+      ASSERT_TRUE(o.met);
+      EXPECT_LT(o.start_wave, 0.01);
+      EXPECT_EQ(o.survival, heading > 90.0) << depth << " m, heading " << heading;
+    }
+    const auto hover = solitary_run(session, ratio * depth, depth, 180.0, 0.0);
+    EXPECT_GT(hover.crest_at_g, 0.99);
+    EXPECT_FALSE(hover.survival) << depth << " m, hovering";
+  }
 }
 
 }  // namespace
