@@ -216,7 +216,7 @@ seakeep_test(timedomain_tests
   SOURCES unit/timedomain/rigid_body_test.cpp unit/timedomain/calm_water_test.cpp
   LIBS seakeep::seakeeping seakeep::timedomain)
 seakeep_test(timedomain_slow_tests
-  SOURCES unit/timedomain/rao_agreement_test.cpp unit/timedomain/convergence_test.cpp
+  SOURCES unit/timedomain/rao_agreement_test.cpp unit/timedomain/convergence_test.cpp unit/timedomain/vehicle_waves_test.cpp
           unit/timedomain/seed_findings_test.cpp
   LIBS seakeep::seakeeping seakeep::timedomain
   LABELS slow)

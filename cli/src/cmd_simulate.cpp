@@ -24,6 +24,7 @@ namespace {
 
 struct SimulateArgs {
   std::string case_file, output, wave = "regular", spectrum = "jonswap", integrator = "dopri5", memory = "cummins";
+  std::string kernel_table;
   double height = 0.0, period = 0.0, depth = 0.0, crest_time = 0.0, yield_kt = 0.0, range = 0.0, burst_depth = 0.0;
   double hs = 0.0, tp = 0.0, gamma = 3.3, speed = 0.0, heading = 180.0, duration = 0.0, dt = 0.0, ramp_cycles = 3.0, start = 0.0;
   double constant_omega = 0.0, course_period = 20.0;
@@ -100,6 +101,7 @@ void run_simulate(const SimulateArgs& a, const CLI::App& cmd) {
   if (cmd.count("--constant-omega")) q.constant_omega = a.constant_omega;
   q.threads = a.threads;
   q.course_keeping_period = a.course_period;
+  q.kernel_table = a.kernel_table;
 
   const seakeeping::RaoCase c = seakeeping::read_case_file(a.case_file);
   seakeeping::SimulationResult r;
@@ -166,6 +168,8 @@ void register_simulate(CLI::App& app, Action& action) {
   cmd->add_option("--memory", a->memory, "cummins (retardation functions, default) or constant (seed 000's coefficients)")
       ->check(CLI::IsMember({"cummins", "constant"}));
   cmd->add_option("--constant-omega", a->constant_omega, "Encounter frequency of the constant coefficients [rad/s]");
+  cmd->add_option("--kernel-table", a->kernel_table,
+                  "ACV kernel table (seakeep kernel tabulate) for the cushion-generated waves (docs/simulation.md)");
   cmd->add_option("--course-period", a->course_period, "Natural period of the course-keeping autopilot [s] (default 20; 0 = free yaw)");
   cmd->add_option("--threads", a->threads, "Worker threads for the set-up (default all); the result does not depend on it")
       ->check(CLI::Range(0, 256));

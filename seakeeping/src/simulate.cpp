@@ -21,6 +21,7 @@
 #include "seakeep/core/validate.hpp"
 #include "seakeep/seakeeping/solve.hpp"
 #include "seakeep/waves/spectrum.hpp"
+#include "seakeep/acv_kernel/kernel_table.hpp"
 
 namespace seakeep::seakeeping {
 
@@ -170,6 +171,52 @@ std::shared_ptr<const WaveField> wave_field(const RaoCase& c, const SimulationRe
   return std::make_shared<timedomain::CalmWater>();
 }
 
+// The cushion-generated waves of the request's kernel table over the model's cells.
+std::shared_ptr<const timedomain::VehicleWaveModel> vehicle_waves(const RaoCase& c, const timedomain::CraftModel& m,
+                                                                   const SimulationRequest& q) {
+  if (!m.cushion) throw core::InputError("simulate", "kernel_table", "cushion-generated waves need a [cushion]");
+  auto table = std::make_shared<const acv_kernel::KernelTable>(acv_kernel::read_table(q.kernel_table));
+  const double a = 0.5 * m.cushion->craft.cells.front().length, h = table->spec.params.depth;
+  const bool deep = !std::isfinite(q.wave.depth);
+  if (std::isfinite(h) == deep || (!deep && std::abs(h * a - q.wave.depth) > 1e-6 * q.wave.depth))
+    throw core::InputError(q.kernel_table, "depth", "the table's depth h = " + core::check::number(h) + " (H = h a = " +
+                                                        core::check::number(h * a) + " m) is not the water depth " +
+                                                        core::check::number(q.wave.depth) + " m");
+  std::vector<double> x, y, length, beam, p0;
+  for (std::size_t i = 0; i < m.cushion->cells.size(); ++i) {
+    const auto& cell = m.cushion->craft.cells[i];
+    x.push_back(cell.x_centre);
+    y.push_back(cell.y_centre);
+    length.push_back(cell.length);
+    beam.push_back(cell.beam);
+    p0.push_back(m.cushion->cells[i].p0);
+  }
+  auto model = std::make_shared<const timedomain::VehicleWaveModel>(
+      timedomain::vehicle_wave_model(q.kernel_table, std::move(table), x, y, length, beam, p0, c.fluid.rho, c.fluid.g));
+  // The coupling is explicit: the water's compliance (A / rho g, ten times the air's for the ACV,
+  // docs/cushion.md 2.7) acts through the convolution of the accepted steps. It is stable when
+  // the kernel's step ds resolves the cushion's air spring, omega_a ds <= 1 with omega_a^2 =
+  // n g P0 / (p0 h_c) (docs/cushion.md check 2.6-1), and the time step is at most ds / 2
+  // (measured on the ACV example: ds = 0.04 s, dt = 0.02 s stable; ds = 0.2 s or dt = 0.05 s
+  // grow into a 5 Hz limit cycle or diverge). Refused otherwise.
+  const double ds = (model->s[2] - model->s[1]) * 2.0 * model->time_unit;  // dtau in seconds
+  const auto& air = m.cushion->craft.air;
+  for (const auto& cell : m.cushion->cells) {
+    if (!std::isfinite(air.polytropic_n) || !(cell.deck_height > 0.0) || !(cell.p0 > 0.0)) continue;
+    const double omega_a = std::sqrt(air.polytropic_n * c.fluid.g * (air.p_atm + cell.p0) / (cell.p0 * cell.deck_height));
+    if (omega_a * ds > 1.0)
+      throw core::InputError(q.kernel_table, "times", "the kernel step dtau = " + core::check::number(ds) +
+                                                          " s does not resolve the cushion's air spring (" +
+                                                          core::check::number(omega_a) + " rad/s): tabulate with dtau <= " +
+                                                          core::check::number(1.0 / omega_a / model->time_unit) +
+                                                          " (units of sqrt(a/g))");
+  }
+  if (q.dt > 0.5 * ds * (1.0 + 1e-9))
+    throw core::InputError("--dt", "dt", "cushion-generated waves need dt <= half the kernel step, " +
+                                              core::check::number(0.5 * ds) + " s");
+  return model;
+}
+
 // The heave natural frequency estimate of the constant coefficients when the wave has none:
 // the air spring n g (p_a + p0) / (p0 h_c) of a cushion (docs/cushion.md check 2.6-1), else
 // C33 / m.
@@ -255,6 +302,7 @@ CraftSetup setup_craft(const RaoCase& c, const SimulationRequest& q) {
   }
   if (m.cushion) m.cushion->one_sided_seals = q.one_sided_seals;
   m.course_period = q.course_keeping_period;
+  if (!q.kernel_table.empty()) m.vehicle_waves = vehicle_waves(c, m, q);
   const double length = m.x_bow - m.x_stern;
   const timedomain::BalanceReport bal = timedomain::balance(m, std::max(length, 1.0));
   if (bal.moment > 1e-6 || bal.force > 1e-6)
@@ -331,7 +379,7 @@ SimulationResult simulate(const RaoCase& c, const SimulationRequest& q) { return
 struct SimulationSession::Impl {
   RaoCase c;
   std::mutex mutex;
-  using Key = std::tuple<double, std::string, std::optional<double>, bool, double>;
+  using Key = std::tuple<double, std::string, std::optional<double>, bool, double, std::string>;
   std::map<Key, std::shared_future<std::shared_ptr<const CraftSetup>>> setups;
 };
 
@@ -340,7 +388,7 @@ SimulationSession::SimulationSession(RaoCase c) : impl_(std::make_shared<Impl>()
 SimulationResult SimulationSession::run(const SimulationRequest& q) const {
   if (q.wave.kind == WaveTrain::Kind::Regular) return simulate(impl_->c, q);  // solve() at the wave
   validate(q);
-  const Impl::Key key{q.speed, q.memory, q.constant_omega, q.one_sided_seals, q.course_keeping_period};
+  const Impl::Key key{q.speed, q.memory, q.constant_omega, q.one_sided_seals, q.course_keeping_period, q.kernel_table};
   std::promise<std::shared_ptr<const CraftSetup>> promise;
   std::shared_future<std::shared_ptr<const CraftSetup>> future;
   bool build = false;

@@ -24,7 +24,7 @@ Vec6 seakeeping_velocity(const CraftModel& m, const std::vector<double>& y) {
 }
 
 void derivatives(const CraftModel& m, const std::vector<double>& y, std::vector<double>& dy, double t, Evaluation* ev,
-                 const strip::MemoryConvolution* memory) {
+                 const strip::MemoryConvolution* memory, const WaveField* cushion_wave) {
   Evaluation local;
   Evaluation& e = ev ? *ev : local;
   Vec6 nu;
@@ -42,7 +42,7 @@ void derivatives(const CraftModel& m, const std::vector<double>& y, std::vector<
   std::vector<double> p;
   if (m.cushion) {
     p.assign(y.begin() + kBodyStates, y.end());
-    e.cushion = cushion_loads(*m.cushion, m.hulls ? &*m.hulls : nullptr, {x_g, r, v_g, nu.tail<3>()}, p, *m.wave, t);
+    e.cushion = cushion_loads(*m.cushion, m.hulls ? &*m.hulls : nullptr, {x_g, r, v_g, nu.tail<3>()}, p, cushion_wave ? *cushion_wave : *m.wave, t);
     force += e.cushion.force;
     moment += e.cushion.moment;
   }

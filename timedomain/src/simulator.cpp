@@ -44,8 +44,9 @@ struct Flag {
 
 class Recorder {
  public:
-  Recorder(const CraftModel& m, const RunOptions& o, RunOutput& out, const strip::MemoryConvolution* memory)
-      : m_(m), o_(o), out_(out), memory_(memory) {
+  Recorder(const CraftModel& m, const RunOptions& o, RunOutput& out, const strip::MemoryConvolution* memory,
+           const WaveField* cushion_wave)
+      : m_(m), o_(o), out_(out), memory_(memory), cushion_wave_(cushion_wave) {
     if (m.cushion) {
       seals_.resize(m.cushion->seals.size());
       collapse_.resize(m.cushion->cells.size());
@@ -54,7 +55,7 @@ class Recorder {
   void operator()(const State& y, double t) {
     State dy;
     Evaluation e;
-    derivatives(m_, y, dy, t, &e, memory_);
+    derivatives(m_, y, dy, t, &e, memory_, cushion_wave_);
     const Mat3 r = rotation(y[9], y[10], y[11]);
     const Vec3 x_g(y[6], y[7], y[8]);
     const auto wave_at = [&](double x) {
@@ -97,6 +98,7 @@ class Recorder {
   const RunOptions& o_;
   RunOutput& out_;
   const strip::MemoryConvolution* memory_;
+  const WaveField* cushion_wave_;
   std::vector<Flag> seals_, collapse_;
   Flag gap_, deck_, keel_;
 };
@@ -120,16 +122,28 @@ RunOutput run(const CraftModel& m, const RunOptions& o) {
   std::optional<strip::MemoryConvolution> conv;
   if (m.memory) conv.emplace(*m.memory);
   const strip::MemoryConvolution* mem = conv ? &*conv : nullptr;
+  // Cushion-generated waves: the convolution's track and pressures are those of the accepted steps.
+  std::optional<VehicleWaveHistory> track;
+  std::optional<CushionWaveField> surface;
+  if (m.vehicle_waves && m.cushion) {
+    track.emplace(m.cushion->cells.size());
+    surface.emplace(*m.wave, *m.vehicle_waves, *track);
+  }
+  const WaveField* cushion_wave = surface ? &*surface : nullptr;
   const auto accept = [&](const State& y, double t) {
     if (conv) conv->push(t, seakeeping_velocity(m, y));
+    if (track) {
+      track->push(t, y[6], y[7], y[11], y.data() + kBodyStates);
+      surface->update(t, y[6], y[7], y[11]);
+    }
   };
   const auto system = [&](const State& y, State& dy, double t) {
     ++calls;
-    derivatives(m, y, dy, t, nullptr, mem);
+    derivatives(m, y, dy, t, nullptr, mem, cushion_wave);
   };
   State y = equilibrium_state(m);
   y[6] = m.speed * o.start;
-  Recorder rec(m, o, out, mem);
+  Recorder rec(m, o, out, mem, cushion_wave);
   accept(y, times.front());
   rec(y, times.front());
   if (o.integrator == "dopri5") {

@@ -64,6 +64,10 @@ struct SimulationRequest {
   // Course keeping: a PD autopilot on the yaw angle with this natural period [s] (damping ratio
   // 0.7), standing in for the waterjets' steering; 0 = free yaw as in the frequency domain.
   double course_keeping_period = 20.0;
+  // Cushion-generated waves (seed 001): a `seakeep kernel tabulate` table whose patch is the
+  // cells' shape (half-length a = cell length / 2, beta = beam / length) on the convolution times
+  // (docs/simulation.md "Cushion-generated waves"); empty = none.
+  std::string kernel_table;
 };
 
 // One row per output step. Columns (SI; docs/simulation.md lists them all): "t" first, then at

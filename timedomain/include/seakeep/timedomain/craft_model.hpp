@@ -25,6 +25,7 @@
 #include "seakeep/timedomain/cushion_dynamics.hpp"
 #include "seakeep/timedomain/rigid_body.hpp"
 #include "seakeep/timedomain/sidehulls.hpp"
+#include "seakeep/timedomain/vehicle_waves.hpp"
 #include "seakeep/timedomain/wave_field.hpp"
 
 namespace seakeep::timedomain {
@@ -63,6 +64,8 @@ struct CraftModel {
   std::optional<Sidehulls> hulls;
   std::optional<CushionModel> cushion;
   std::shared_ptr<const WaveField> wave = std::make_shared<CalmWater>();
+  // Cushion-generated waves (vehicle_waves.hpp; seed 001): empty = none. run() owns the history.
+  std::shared_ptr<const VehicleWaveModel> vehicle_waves;
   double x_bow = 0.0, x_stern = 0.0;  // body x of the points where the wave is reported [m]
 
   std::size_t state_size() const { return kBodyStates + (cushion ? cushion->cells.size() : 0); }
@@ -77,9 +80,12 @@ struct Evaluation {
   double leakage_flow = 0.0;
 };
 
-// memory: the convolution of m.memory holding the accepted history (null: no memory force).
+// memory: the convolution of m.memory holding the accepted history (null: no memory force);
+// cushion_wave: the water surface the cushion sees (null: m.wave; else the incident waves plus
+// the cushion-generated ones).
 void derivatives(const CraftModel& m, const std::vector<double>& y, std::vector<double>& dy, double t,
-                 Evaluation* ev = nullptr, const strip::MemoryConvolution* memory = nullptr);
+                 Evaluation* ev = nullptr, const strip::MemoryConvolution* memory = nullptr,
+                 const WaveField* cushion_wave = nullptr);
 // eta' = (x0' - U, y0', z0', Euler rates): the seakeeping-frame velocity the radiation acts on.
 Vec6 seakeeping_velocity(const CraftModel& m, const std::vector<double>& y);
 // The calm-water equilibrium: G at (0, 0, z_g), level, moving at the speed, cells at p0.
