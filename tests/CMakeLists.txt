@@ -232,3 +232,8 @@ seakeep_test(simulate_cli_tests
   LIBS seakeep::core
   WHOLE)
 add_dependencies(simulate_cli_tests seakeep)
+# the CLI's progress line and its estimate (issue 21)
+seakeep_test(progress_tests
+  SOURCES unit/cli/progress_test.cpp ${PROJECT_SOURCE_DIR}/cli/src/progress.cpp
+  LIBS seakeep::core)
+target_include_directories(progress_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
