@@ -38,6 +38,7 @@ struct EnvelopeArgs {
   std::optional<double> depth, burst_depth, duration;
   double dt = 0.05;
   std::string integrator = "rk4";
+  double max_duration = 1200.0;
   int threads = 0;
 };
 
@@ -108,6 +109,7 @@ void run_envelope_command(const EnvelopeArgs& a) {
   s.duration = a.duration;
   s.dt = a.dt;
   s.integrator = a.integrator;
+  s.max_duration = a.max_duration;
   s.threads = a.threads;
   s.validate();
   const seakeeping::EnvelopeCriteria criteria =
@@ -160,6 +162,7 @@ void register_envelope(CLI::App& app, Action& action) {
   cmd->add_option("--criteria", a->criteria, "Criteria TOML (docs/envelope.md; default: the cited defaults)");
   cmd->add_option("--duration", a->duration, "Simulated time per run [s] (default: from the waves' arrival, docs/envelope.md)");
   cmd->add_option("--dt", a->dt, "Output step, and the fixed step of rk4 [s] (default 0.05)");
+  cmd->add_option("--max-duration", a->max_duration, "Longest simulated time of a run without --duration [s] (default 1200)");
   cmd->add_option("--integrator", a->integrator, "rk4 (fixed step, default) or dopri5 (adaptive)")
       ->check(CLI::IsMember({"rk4", "dopri5"}));
   cmd->add_option("--threads", a->threads, "Worker threads over runs (default: all cores)")->check(CLI::Range(0, 256));

@@ -133,6 +133,7 @@ void EnvelopeStudy::validate() const {
     if (!(*duration > dt)) throw InputError("--duration", "duration", "must exceed the step dt");
   }
   core::check::non_negative(startup, "startup", "envelope");
+  core::check::positive(max_duration, "max_duration", "--max-duration");
   if (threads < 0) throw InputError("--threads", "threads", "must be >= 0");
 }
 
@@ -279,6 +280,12 @@ EnvelopeResult run_envelope(const EnvelopeStudy& study, const EnvelopeCriteria& 
         run.start = study.duration ? 0.0
                                    : std::max(0.0, std::min(run.timing.front, run.timing.duration) - study.startup);
         run.duration = study.duration ? *study.duration : run.timing.duration - run.start;
+        if (!study.duration && run.duration > study.max_duration) {
+          run.duration = study.max_duration;
+          run.warnings.push_back("the run is capped at " + core::check::number(study.max_duration) +
+                                 " s of simulated time (--max-duration); the packet's end is met at " +
+                                 core::check::number(run.timing.end) + " s");
+        }
         run.warnings = run.timing.wave.warnings;
         if (run.start == 0.0 && run.timing.front < study.startup)
           run.warnings.push_back("the leading waves arrive at " + core::check::number(run.timing.front) +

@@ -80,7 +80,9 @@ ExplosionField::ExplosionField(const ExplosionTrack& track) : k_(track) {
     if (t_last <= 0.0) return {k_.max_dt, k_.max_dr, -1.0};
     const double omega = waves::history_cutoff_omega(k_.crater, r, std::max(t_last, 1.0), k_.depth, k_.g) / 3.0;
     const double k = core::wavenumber(omega, k_.depth, k_.g);
-    return {std::min(k_.max_dt, 2.0 * core::kPi / (k_.steps_per_wave * omega)),
+    // The step max_dt / 2^m: neighbouring ranges mostly share it, and with it the stencil weights.
+    const double dt = 2.0 * core::kPi / (k_.steps_per_wave * omega);
+    return {dt >= k_.max_dt ? k_.max_dt : k_.max_dt * std::exp2(-std::ceil(std::log2(k_.max_dt / dt))),
             std::clamp(2.0 * core::kPi / (k_.steps_per_wave * k), 1e-3 * k_.crater.radius, k_.max_dr), t_last};
   };
   // Ranges from one step below lo to two above hi (the stencils' neighbours).
@@ -112,13 +114,8 @@ ExplosionField::ExplosionField(const ExplosionTrack& track) : k_(track) {
   });
 }
 
-bool ExplosionField::column(std::size_t j, double t, double& value, double& rate) const {
-  const double ft = t / dt_[j];
-  const long jt = static_cast<long>(std::floor(ft));
-  if (jt + 2 >= static_cast<long>(length_[j])) return false;
-  double w[4], dw[4];
-  catmull_rom(ft - static_cast<double>(jt), w);
-  catmull_rom_slope(ft - static_cast<double>(jt), dw);
+void ExplosionField::stencil(std::size_t j, long jt, const double w[4], const double dw[4], double& value,
+                             double& rate) const {
   const double* e = eta_.data() + first_[j];
   // Row -1 is row 1: the Cauchy-Poisson record of a crater released from rest is even in t.
   value = rate = 0.0;
@@ -128,7 +125,6 @@ bool ExplosionField::column(std::size_t j, double t, double& value, double& rate
     rate += dw[a] * v;
   }
   rate /= dt_[j];
-  return true;
 }
 
 // The interpolant and its exact derivatives from one stencil.
@@ -138,10 +134,20 @@ WaveSample ExplosionField::at(double x, double y, double t) const {
   const auto it = std::upper_bound(r_.begin(), r_.end(), r);
   if (it - r_.begin() < 2 || r_.end() - it < 2) return {};
   const std::size_t j = static_cast<std::size_t>(it - r_.begin()) - 1;  // r_[j] <= r < r_[j + 1]
-  double xs[4], p[4], q[4];
+  double xs[4], p[4], q[4], w[4], dw[4], dt = 0.0;
+  long jt = 0;
   for (int b = 0; b < 4; ++b) {
-    xs[b] = r_[j - 1 + b];
-    if (!column(j - 1 + b, t, p[b], q[b])) return {};  // beyond a record: off the nominal track
+    const std::size_t col = j - 1 + b;
+    xs[b] = r_[col];
+    if (dt_[col] != dt) {  // the weights of this step (shared by neighbours of the same step)
+      dt = dt_[col];
+      const double ft = t / dt;
+      jt = static_cast<long>(std::floor(ft));
+      catmull_rom(ft - static_cast<double>(jt), w);
+      catmull_rom_slope(ft - static_cast<double>(jt), dw);
+    }
+    if (jt + 2 >= static_cast<long>(length_[col])) return {};  // beyond a record: off the nominal track
+    stencil(col, jt, w, dw, p[b], q[b]);
   }
   const Hermite e = hermite(xs, p, r), et = hermite(xs, q, r);
   return {e.value, et.value, r > 0.0 ? e.slope * dx / r : 0.0, r > 0.0 ? e.slope * dy / r : 0.0};

@@ -80,22 +80,42 @@ std::vector<double> exact_elevation_history(const Crater& c, double r, double dt
   if (n > (std::size_t{1} << 24))
     throw core::InputError("explosion history", "count", "the record needs an FFT above 2^24 points (r too near the crater)");
   const double domega = 2.0 * kPi / (static_cast<double>(n) * dt);
-  std::vector<std::complex<double>> spectrum(n, 0.0);
+  // One FFT object (its twiddles cached per size) and buffers per thread: a table calls this once
+  // per range.
+  thread_local Eigen::FFT<double> fft;
+  thread_local std::vector<std::complex<double>> spectrum;
+  thread_local std::vector<double> field;
+  spectrum.assign(n / 2 + 1, 0.0);
   // glibc's j0 and jn (POSIX) rather than Boost's cyl_bessel_j: 8 and 6 times faster here, and equal
   // to 3e-16 on [0, 200] (measured; Boost stays in exact_elevation, the reference).
+  // The range-independent factor J3(k R0) / c_g and k on the omega grid, kept per thread for the
+  // last crater, depth and grid step: the ranges of a table mostly share their grid.
+  struct Grid {
+    double radius = 0.0, depth = 0.0, g = 0.0, domega = 0.0;
+    std::vector<double> k, source;
+  };
+  thread_local Grid grid;
+  if (grid.radius != c.radius || !(grid.depth == depth) || grid.g != g || grid.domega != domega) {
+    grid = {c.radius, depth, g, domega, {0.0}, {0.0}};
+  }
+  for (std::size_t j = grid.k.size(); j < n / 2 && static_cast<double>(j) * domega < cutoff; ++j) {
+    const double k = core::wavenumber(static_cast<double>(j) * domega, depth, g);
+    grid.k.push_back(k);
+    grid.source.push_back(::jn(3, k * c.radius) / core::group_velocity(k, depth, g));
+  }
   for (std::size_t j = 1; j < n / 2; ++j) {
     const double omega = static_cast<double>(j) * domega;
     if (omega >= cutoff) break;
-    const double k = core::wavenumber(omega, depth, g);
     const double w = taper((omega - 0.5 * cutoff) / (0.5 * cutoff));
-    spectrum[j] = w * ::jn(3, k * c.radius) * ::j0(k * r) / core::group_velocity(k, depth, g) * domega;
+    spectrum[j] = w * grid.source[j] * ::j0(grid.k[j] * r) * domega;
   }
-  Eigen::FFT<double> fft;
+  // The real inverse of the half spectrum (X_0 = X_{n/2} = 0) is 2 Re sum_j X_j exp(+2 pi i j m / n):
+  // twice the cosine sum at t_m = m dt.
   fft.SetFlag(Eigen::FFT<double>::Unscaled);
-  std::vector<std::complex<double>> field;
-  fft.inv(field, spectrum);  // sum_j X_j exp(+2 pi i j m / n): the cosine sum at t_m = m dt
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  fft.inv(field, spectrum, static_cast<Eigen::Index>(n));
   std::vector<double> out(count);
-  for (std::size_t m = 0; m < count; ++m) out[m] = -c.height * c.radius * field[m].real();
+  for (std::size_t m = 0; m < count; ++m) out[m] = -0.5 * c.height * c.radius * field[m];
   return out;
 }
 

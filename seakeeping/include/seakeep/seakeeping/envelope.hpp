@@ -36,6 +36,11 @@ struct EnvelopeStudy {
   // front of the waves meets the craft (at rest in calm water until then), and ends at the
   // timing's duration; with --duration the runs start at the burst.
   double startup = 20.0;
+  // s: the longest simulated time of a run without --duration (--max-duration). A craft receding
+  // at nearly the group velocity of the packet's end meets it only after an hour (0.5 kt at
+  // 20,000 ft, 77 deg, 50 kt: the end at 4,064 s); 1,200 s still covers the maximum wave of
+  // every run of the example matrix. A capped run carries a warning.
+  double max_duration = 1200.0;
   int threads = 0;                    // workers over runs; 0 = all cores (--threads)
   // InputError naming the option (--yields, ...) for an empty list, a non-positive yield or
   // stand-off, a negative speed, a non-finite heading, dt <= 0, duration <= dt.

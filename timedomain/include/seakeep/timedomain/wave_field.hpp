@@ -92,8 +92,8 @@ class ExplosionField final : public WaveField {
   std::size_t values() const { return eta_.size(); }
 
  private:
-  // eta(r_j, t) and its rate by Catmull-Rom; false beyond the record.
-  bool column(std::size_t j, double t, double& value, double& rate) const;
+  // eta(r_j, t) and its rate at row jt by the Catmull-Rom weights w and their derivatives dw.
+  void stencil(std::size_t j, long jt, const double w[4], const double dw[4], double& value, double& rate) const;
   ExplosionTrack k_;
   std::vector<double> r_, dt_;                  // each range and its time step
   std::vector<std::size_t> first_, length_;     // offset and rows of each record in eta_
