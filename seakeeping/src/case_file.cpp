@@ -205,6 +205,8 @@ void read_conditions(const TomlKeys& k, double ref_length, RaoCase& c) {
     }
   }
   const char* frequency_key = omega ? "omega" : periods ? "periods" : "lambda_over_L";
+  c.frequency_key = frequency_key;
+  c.frequency_where = k.where(frequency_key);
   for (double w : c.omegas) {
     core::check::positive(w, "conditions.omega", k.where());
     // Deep-water waves (omega^2 = g k) need a depth above half the wavelength; no ocean is deeper

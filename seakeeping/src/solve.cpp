@@ -186,7 +186,7 @@ void check_resolvable(const RaoCase& c, const RaoResult& r) {
   const double ds = (0.5 * r.hydrostatics.max_beam + r.hydrostatics.draft) / c.segments;
   for (double w : c.omegas)
     if (w > omega_max)
-      throw core::InputError(c.path, "conditions.omega",
+      throw core::InputError(c.frequency_where.empty() ? c.path : c.frequency_where, "conditions." + c.frequency_key,
                              "omega = " + core::csv_number(w) + " rad/s: the wave is shorter than two of the " + std::to_string(c.segments) +
                                  " segments of a half section (" + core::csv_number(ds) +
                                  " m); the section solver resolves omega <= sqrt(pi g N/(B/2 + T)) = " + core::csv_number(omega_max) +

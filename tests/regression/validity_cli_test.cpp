@@ -66,8 +66,12 @@ void expect_rao_refusal(const std::string& name, const std::string& text, int st
 TEST(RaoValidity, FrequenciesTheSegmentsCannotResolveAreRefused) {
   expect_rao_refusal("omega_100", wigley("", "speeds = [0.0, 1.085]\nheadings = [180.0]\nomega = [100.0]"), 2,
                      {"conditions.omega", "omega = 100 rad/s", "sqrt(pi g N/(B/2 + T))", "[sections] segments"});
+  // The refusal names the key the frequencies came from, at its line (issue 21: it always said
+  // conditions.omega).
   expect_rao_refusal("lambda_tiny", wigley("", "speeds = [0.0]\nheadings = [180.0]\nlambda_over_L = [1e-6, 1.0]"), 2,
-                     {"conditions.omega", "segments"});
+                     {"lambda_tiny.toml:", "conditions.lambda_over_L", "segments"});
+  expect_rao_refusal("periods_tiny", wigley("", "speeds = [0.0]\nheadings = [180.0]\nperiods = [0.01]"), 2,
+                     {"periods_tiny.toml:", "conditions.periods", "segments"});
   // The limit itself: sqrt(pi g 16/(0.15 + 0.1875)) = 38.2 rad/s passes at 30 rad/s.
   const fs::path out = scratch() / "out_omega_30";
   const auto ok = run("rao " + write_case("omega_30.toml", wigley("", "speeds = [0.0]\nheadings = [180.0]\nomega = [30.0]")).string() +

@@ -49,6 +49,9 @@ struct RaoCase {
   std::vector<double> speeds;    // m/s
   std::vector<double> headings;  // rad
   std::vector<double> omegas;    // wave frequencies, rad/s, increasing
+  // Which [conditions] key gave them ("omega", "periods" or "lambda_over_L") and its file:line,
+  // for the messages that refuse a frequency (empty: set in code).
+  std::string frequency_key = "omega", frequency_where;
   double wave_amplitude = 1.0;   // m, for amplitude-dependent terms
   double wave_slope = 0.0;       // k zeta_a; when > 0 it sets zeta_a per frequency instead
 
