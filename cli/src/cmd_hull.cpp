@@ -73,10 +73,10 @@ void register_hull(CLI::App& app, Action& action) {
   gen->add_option("--depth", g->depth, "Deck height above the baseline [m]");
   gen->add_option("--a2", g->wigley.a2, "Wigley a2 (default 0.2)");
   gen->add_option("--alpha", g->wigley.alpha, "Wigley alpha (default 0)");
-  gen->add_option("--stations", g->stations, "Number of stations (default 41)");
+  gen->add_option("--stations", g->stations, "Number of stations (default 41)")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
   gen->add_option("--separation", g->separation, "Between the demihulls' centreplanes [m] (catamaran)");
   gen->add_option("--curves", g->curves, "CSV x,area,beam,draft: sectional area, beam and draft curves (lewis)");
-  gen->add_option("--points", g->points, "Points per Lewis section, keel to waterline (default 41)");
+  gen->add_option("--points", g->points, "Points per Lewis section, keel to waterline (default 41)")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
   gen->add_option("-o,--output", g->output,
                   "Output .csv or .offsets (default: standard output; a catamaran is native); .stl, .gdf, .dat: the hull as a closed mesh");
   gen->callback([&action, g, gen] {
@@ -126,7 +126,7 @@ void register_hull(CLI::App& app, Action& action) {
   auto in = std::make_shared<Info>();
   CLI::App* info = hull->add_subcommand("info", "Hydrostatics at a draft and trim");
   in->input.add_options(info);
-  info->add_option("--stations", in->input.mesh_stations, "Stations a mesh is sliced at (default 101)");
+  info->add_option("--stations", in->input.mesh_stations, "Stations a mesh is sliced at (default 101)")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
   info->add_option("--draft", in->draft, "Draft above the baseline at mid-length [m]")->required();
   info->add_option("--trim", in->trim_deg, "Trim [deg], positive bow down");
   info->add_option("--kg", in->kg, "Centre of gravity above the baseline [m] (for GM)");
@@ -186,7 +186,7 @@ void register_hull(CLI::App& app, Action& action) {
   sc->input.add_options(sec);
   sec->add_option("--draft", sc->draft, "Draft above the baseline at mid-length [m]")->required();
   sec->add_option("--trim", sc->trim_deg, "Trim [deg], positive bow down");
-  sec->add_option("--stations", sc->stations, "Resample to N stations refined towards the ends");
+  sec->add_option("--stations", sc->stations, "Resample to N stations refined towards the ends")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
   sec->add_option("-o,--output", sc->output, "Output CSV x,y,z (default: standard output)");
   sec->callback([&action, sc] {
     action = [sc] {

@@ -9,6 +9,7 @@
 #include "hull_input.hpp"
 #include "output.hpp"
 #include "seakeep/hullgen/fairing.hpp"
+#include "seakeep/hullgen/parametric.hpp"
 #include "seakeep/hullgen/offsets_file.hpp"
 
 namespace seakeep::cli {
@@ -23,8 +24,8 @@ void register_hull_fair(CLI::App& hull, Action& action) {
   CLI::App* fair = hull.add_subcommand("fair", "Fair noisy or sparse offsets with a smoothing B-spline surface");
   f->input.add_options(fair);
   fair->add_option("-o,--output", f->output, "Faired offsets (.csv long CSV, .offsets native; default: standard output)");
-  fair->add_option("--stations", f->options.stations, "Output stations refined towards the ends (default: the input's)");
-  fair->add_option("--points", f->options.points, "Output points per station, keel to deck (default 41)");
+  fair->add_option("--stations", f->options.stations, "Output stations refined towards the ends (default: the input's)")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
+  fair->add_option("--points", f->options.points, "Output points per station, keel to deck (default 41)")->check(CLI::Range(0, hullgen::kMaxGeneratedStations));
   fair->add_option("--smoothing", f->options.smoothing, "Roughness weight lambda, nondimensional (default 1e-8)");
   fair->add_option("--intervals-x", f->options.intervals_x, "B-spline intervals along x (default (stations - 1) / 4)");
   fair->add_option("--intervals-z", f->options.intervals_z, "B-spline intervals along z (default (points - 1) / 4)");

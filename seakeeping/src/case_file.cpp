@@ -52,9 +52,14 @@ double read_hull(const TomlKeys& k, const std::filesystem::path& folder, HullSpe
       h.file->path = (folder / *offsets).string();
     }
     h.where = k.where(offsets ? "offsets" : "mesh");
+    // Named at the case's key, before the reader's own check names only the path (issue 21).
     std::error_code ec;
-    if (std::filesystem::is_directory(h.file->path, ec))
+    const auto type = std::filesystem::status(h.file->path, ec).type();
+    if (type == std::filesystem::file_type::directory)
       throw InputError(h.where, offsets ? "hull.offsets" : "hull.mesh", "'" + h.file->path + "' is a directory, not a file");
+    if (!ec && type != std::filesystem::file_type::not_found && type != std::filesystem::file_type::regular)
+      throw InputError(h.where, offsets ? "hull.offsets" : "hull.mesh",
+                       "'" + h.file->path + "' is not a regular file (a device, FIFO or socket cannot be read as an input)");
     double scale = 1.0;
     try {
       scale = hullgen::length_unit_scale(k.text("units").value_or("m"));

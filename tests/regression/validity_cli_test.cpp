@@ -290,13 +290,15 @@ TEST(UnboundedWork, DevicesAndHugeCountsAreRefused) {
   expect_rao_refusal("offsets_devzero",
                      "[hull]\noffsets = \"/dev/zero\"\n[loading]\ndraft = 0.1875\nkg = 0.17\ngyration = [0.12, 0.75, 0.75]\n"
                      "[conditions]\nspeeds = [0.0]\nheadings = [180.0]\nomega = [3.0]\n",
-                     2, {"/dev/zero", "not a regular file"});
+                     2, {"offsets_devzero.toml:2", "hull.offsets", "/dev/zero", "not a regular file"});
   const fs::path curves = write_case("curves.csv", "x,area,beam,draft\n-1,0.1,0.5,0.3\n0,0.12,0.6,0.3\n1,0.1,0.5,0.3\n");
   for (const std::string args : {std::string("hull generate wigley --stations 10000000"), "hull generate lewis --points 10000000 --curves " + curves.string(),
                            std::string("hull generate barge --length 10 --beam 2 --depth 1 --stations 100000000")}) {
     const auto r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_NE(r.err.find("must be <= 5000"), std::string::npos) << args << ": " << r.err;
+    // Named by the option given (issue 21: the message named the library's field "stations").
+    EXPECT_NE(r.err.find(args.find("--points") != std::string::npos ? "--points" : "--stations"), std::string::npos) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("5000"), std::string::npos) << args << ": " << r.err;
   }
 }
 
