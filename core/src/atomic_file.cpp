@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <mutex>
 #include <random>
 #include <set>
@@ -75,6 +76,48 @@ void remove_stale(const fs::path& dir, const std::string& prefix) {
       fs::remove(it->path(), ignored);
     else
       fs::remove_all(it->path(), ignored);
+  }
+}
+
+constexpr const char* kCommitJournal = ".commit";
+
+// Moves the files of `list` (relative paths) from `staging` into `target`, creating folders.
+void move_into_place(const fs::path& staging, const fs::path& target, const std::vector<fs::path>& list,
+                     std::set<fs::path>& folders) {
+  std::error_code ec;
+  // Fault injection for the tests: die after this many renames, as kill -9 or a power loss would.
+  const char* crash = std::getenv("SEAKEEP_FAULT_COMMIT_CRASH_AFTER");
+  const long crash_after = crash ? std::atol(crash) : -1L;
+  long renamed = 0;
+  for (const auto& f : list) {
+    const fs::path to = target / f;
+    if (to.parent_path() != target) {
+      fs::create_directories(to.parent_path(), ec);
+      if (ec) throw InputError(to.string(), "", "cannot create directory: " + ec.message());
+      folders.insert(to.parent_path());
+    }
+    if (!fs::exists(fs::symlink_status(staging / f))) continue;  // moved before the interruption
+    if (::rename((staging / f).c_str(), to.c_str()) != 0)
+      throw InputError(to.string(), "", "cannot move the staged file into place: " + errno_text(errno));
+    if (crash_after >= 0 && ++renamed >= crash_after) ::_exit(9);
+  }
+}
+
+// A commit cut short between its renames (kill -9, power loss) would leave the target with some
+// new files beside old ones. Its staging folder still holds the journal and the unmoved files:
+// finish the moves, so the target is all new.
+void roll_forward_interrupted_commits(const fs::path& target, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path staging = it->path();
+    if (!left_by_dead_process(staging.filename().string(), prefix) || !fs::is_regular_file(staging / kCommitJournal)) continue;
+    std::ifstream in(staging / kCommitJournal);
+    std::vector<fs::path> list;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) list.push_back(line);
+    std::set<fs::path> folders{target};
+    move_into_place(staging, target, list, folders);
+    for (const auto& d : folders) fsync_folder(d);
   }
 }
 
@@ -152,6 +195,7 @@ StagedDirectory::StagedDirectory(const std::string& target) : target_(target) {
   if (ec) throw InputError(target, "", "cannot create output directory: " + ec.message());
   if (!fs::is_directory(target_)) throw InputError(target, "", "exists and is not a directory");
   const std::string prefix = ".staging.";
+  roll_forward_interrupted_commits(target_, prefix);
   remove_stale(target_, prefix);
   for (int attempt = 0; attempt < 100; ++attempt) {
     staging_ = target_ / (prefix + std::to_string(::getpid()) + "." + random_suffix());
@@ -192,17 +236,17 @@ void StagedDirectory::commit() {
     if (it->is_regular_file() && !it->is_symlink()) files.push_back(fs::relative(it->path(), staging_));
   if (ec) throw InputError(target_.string(), "", "cannot list the staged files: " + ec.message());
   for (const auto& f : files) fsync_path(staging_ / f, O_NOFOLLOW);
+  // The journal of the moves, fsynced before the first: the next run into this target finishes
+  // a commit that was cut short (roll_forward_interrupted_commits).
+  std::string journal;
+  for (const auto& f : files) journal += f.string() + "\n";
+  fs::path temp;
+  write_new_file(staging_ / kCommitJournal, (target_ / kCommitJournal).string(), journal, temp);
+  if (::rename(temp.c_str(), (staging_ / kCommitJournal).c_str()) != 0)
+    throw InputError(target_.string(), "", "cannot write the commit journal: " + errno_text(errno));
+  fsync_folder(staging_);
   std::set<fs::path> folders{target_};
-  for (const auto& f : files) {
-    const fs::path to = target_ / f;
-    if (to.parent_path() != target_) {
-      fs::create_directories(to.parent_path(), ec);
-      if (ec) throw InputError(to.string(), "", "cannot create directory: " + ec.message());
-      folders.insert(to.parent_path());
-    }
-    if (::rename((staging_ / f).c_str(), to.c_str()) != 0)
-      throw InputError(to.string(), "", "cannot move the staged file into place: " + errno_text(errno));
-  }
+  move_into_place(staging_, target_, files, folders);
   for (const auto& d : folders) fsync_folder(d);
   fs::remove_all(staging_, ec);
   fsync_folder(target_);

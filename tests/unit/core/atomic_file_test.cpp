@@ -115,6 +115,34 @@ TEST(StagedDirectory, AnAbandonedSetLeavesTheFolderAsItWas) {
   EXPECT_EQ(entries, 1);
 }
 
+// A commit cut short between its renames (kill -9 or a power loss, here injected after the first
+// rename) leaves some new files beside old ones (issue 21); the next run into the folder finishes
+// it from the dead run's journal, so the folder is all new.
+TEST(StagedDirectory, ACommitCutShortIsFinishedByTheNextRun) {
+  const fs::path d = fresh_dir("cut_short");
+  for (const char* f : {"a.csv", "b.csv", "c.csv"}) std::ofstream(d / f) << "old\n";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::setenv("SEAKEEP_FAULT_COMMIT_CRASH_AFTER", "1", 1);
+    seakeep::core::StagedDirectory stage(d.string());
+    for (const char* f : {"a.csv", "b.csv", "c.csv"}) stage.write(f, "new\n");
+    stage.commit();
+    std::_Exit(0);  // not reached
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 9);
+  int fresh = 0;
+  for (const char* f : {"a.csv", "b.csv", "c.csv"}) fresh += read(d / f) == "new\n";
+  EXPECT_EQ(fresh, 1);  // the mix the interruption leaves
+  { seakeep::core::StagedDirectory next(d.string()); }  // the next run, even one that commits nothing
+  for (const char* f : {"a.csv", "b.csv", "c.csv"}) EXPECT_EQ(read(d / f), "new\n") << f;
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++entries;
+  EXPECT_EQ(entries, 3);  // no staging folder left
+}
+
 // A process ended by exit() while staging (PLplot's plexit on an error does so) leaves no staging
 // folder: the destructors do not run, the atexit handler does.
 TEST(StagedDirectory, ExitWhileStagingLeavesNoStagingFolder) {

@@ -20,7 +20,9 @@ void write_file_atomically(const std::string& path, const std::string& content);
 // (`target/.staging.<pid>.<random>`, created exclusively) and moved into `target` by commit():
 // each staged file replaces the file of the same relative path; other files of `target` are
 // left alone. Until commit() the previous files are untouched; the destructor removes the
-// staging folder (every error path). Staging folders of dead processes are removed on creation.
+// staging folder (every error path). Staging folders of dead processes are removed on creation,
+// after finishing the moves of a commit that was cut short (its journal lists them), so that an
+// interruption between the renames never leaves a mix of old and new files for the next run.
 class StagedDirectory {
  public:
   explicit StagedDirectory(const std::string& target);  // creates `target` when missing
